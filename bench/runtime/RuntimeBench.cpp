@@ -4,6 +4,12 @@
 // x*x - x + sin(y)*x) to the next of 256 precomputed inputs with x in [1, 1.1] and
 // y in [0.5, 0.6] (AA: half-width 0.005 per sample, IA: the same ranges), and
 // benchmark::DoNotOptimize keeps each result, so the double version is measured too.
+// The single operations go through the C++ mode wrappers below; the expression is
+// ExprKernels.c, compiled as generated shaders are (one C function per mode, the runtime
+// calls inlined as the compiler chooses), so it measures what a shader runs:
+//   Expr/MODE       throughput: independent inputs, the result only kept;
+//   ExprChain/MODE  latency: the next input's index depends on the result (a compare
+//                   that is always false), so evaluations cannot overlap.
 // Ratios to double and to IA are what docs/runtime-math.md reports.
 #include "slrt/affine.h"
 #include "slrt/interval.h"
@@ -13,6 +19,15 @@
 #include <cmath>
 #include <type_traits>
 #include <vector>
+
+extern "C" {
+double slrt_bench_expr_double(double x, double y);
+slrt_interval slrt_bench_expr_ia(slrt_interval x, slrt_interval y);
+slrt_aa2 slrt_bench_expr_aa2(slrt_aa2 x, slrt_aa2 y);
+slrt_aa4 slrt_bench_expr_aa4(slrt_aa4 x, slrt_aa4 y);
+slrt_aa8 slrt_bench_expr_aa8(slrt_aa8 x, slrt_aa8 y);
+slrt_aaf slrt_bench_expr_aaf(slrt_aaf x, slrt_aaf y);
+}
 
 namespace {
 
@@ -33,6 +48,8 @@ struct DoubleMode {
   static T sin(T a) { return std::sin(a); }
   static T cos(T a) { return std::cos(a); }
   static T blendLt(T a, T b) { return a < b ? a : b; }
+  static T expr(T x, T y) { return slrt_bench_expr_double(x, y); }
+  static double lead(T a) { return a; }
 };
 
 struct IAMode {
@@ -48,6 +65,8 @@ struct IAMode {
   static T sin(T a) { return slrt_ia_sin(a); }
   static T cos(T a) { return slrt_ia_cos(a); }
   static T blendLt(T a, T b) { return slrt_ia_blend(slrt_ia_lt(a, b), a, b); }
+  static T expr(T x, T y) { return slrt_bench_expr_ia(x, y); }
+  static double lead(T a) { return a.lo; }
 };
 
 #define SLRT_BENCH_AA_MODE(NAME, P)                                                      \
@@ -64,6 +83,8 @@ struct IAMode {
     static T sin(T a) { return slrt_##P##_sin(a); }                                      \
     static T cos(T a) { return slrt_##P##_cos(a); }                                      \
     static T blendLt(T a, T b) { return slrt_##P##_blend(slrt_##P##_lt(a, b), a, b); }  \
+    static T expr(T x, T y) { return slrt_bench_expr_##P(x, y); }                       \
+    static double lead(T a) { return a.c; }                                              \
   };
 SLRT_BENCH_AA_MODE(AA2Mode, aa2)
 SLRT_BENCH_AA_MODE(AA4Mode, aa4)
@@ -80,7 +101,7 @@ template <class M> struct Inputs {
   }
 };
 
-enum Op { Add, Mul, Div, Sqrt, Exp, Log, Sin, Cos, CmpBlend, Expr };
+enum Op { Add, Mul, Div, Sqrt, Exp, Log, Sin, Cos, CmpBlend, Expr, ExprChain };
 
 template <class M, Op O> typename M::T apply(const typename M::T &X, const typename M::T &Y) {
   switch (O) {
@@ -93,7 +114,8 @@ template <class M, Op O> typename M::T apply(const typename M::T &X, const typen
   case Sin: return M::sin(X);
   case Cos: return M::cos(X);
   case CmpBlend: return M::blendLt(X, Y);
-  case Expr: return M::add(M::sub(M::mul(X, X), X), M::mul(M::sin(Y), X));
+  case Expr:
+  case ExprChain: return M::expr(X, Y);
   }
   return X;
 }
@@ -106,7 +128,10 @@ template <class M, Op O> void benchOp(benchmark::State &State) {
       slrt_aaf_reset(SLRT_AAF_FIRST_FRESH);
     typename M::T R = apply<M, O>(In.X[I], In.Y[I]);
     benchmark::DoNotOptimize(R);
-    I = (I + 1) & (NumInputs - 1);
+    if constexpr (O == ExprChain) // never true, but the next load waits for R
+      I = (I + 1 + (M::lead(R) != M::lead(R))) & (NumInputs - 1);
+    else
+      I = (I + 1) & (NumInputs - 1);
   }
   State.SetItemsProcessed(State.iterations());
 }
@@ -129,6 +154,7 @@ SLRT_BENCH_ALL_MODES(Sin)
 SLRT_BENCH_ALL_MODES(Cos)
 SLRT_BENCH_ALL_MODES(CmpBlend)
 SLRT_BENCH_ALL_MODES(Expr)
+SLRT_BENCH_ALL_MODES(ExprChain)
 
 } // namespace
 

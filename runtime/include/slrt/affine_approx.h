@@ -74,22 +74,43 @@ static inline slrt_lin slrt_lin_sincos_small(double hx, double fv, double dv) {
   double efhx = afv * 0x1p-47 + hxt;                          /* >= ef + hx */
   double m = slrt_min(1.0, afv * (1.0 + 0x1p-47) + hxt);      /* >= M */
   double q = m * hh;                                          /* >= M hx^2 / 2 */
-  double rlo = fv < -efhx ? 0.0 : -q, rhi = fv > efhx ? 0.0 : q;
+  /* R in [-q, 0] when fv > efhx, [0, q] when fv < -efhx, else [-q, q]: the band is
+     c = fv + kc q (an exact halving) with half-width kd0 q (kd0 = 1/2 or 1) */
+  double kc = fv > efhx ? -0.5 : (fv < -efhx ? 0.5 : 0.0);
+  double kd = kc != 0.0 ? 0.5 + 0x1p-52 : 1.0 + 0x1p-52;      /* kd0 + 2^-52 */
   slrt_lin l;
   l.alpha = dv;
-  l.c = fv + 0.5 * (rlo + rhi); /* rlo + rhi is 0 or +-q: exact halving */
-  /* (afv + q) 2^-52 >= the rounding of c; ef and ed hx the libm errors */
-  l.d = slrt_rad_up(0.5 * (rhi - rlo) + (afv * 0x1p-48 + 0x1p-1022) +
-                    (afv + q) * 0x1p-52 + (fabs(dv) * 0x1p-48 + 0x1p-1022) * hx);
+  l.c = fv + kc * q;
+  /* kd q + afv 2^-52 >= kd0 q + (afv + q) 2^-52 >= the band plus the rounding of c;
+     afv 2^-48 + 2^-1022 >= ef and (|dv| 2^-48 + 2^-1022) hx >= ed hx the libm errors */
+  l.d = slrt_rad_up(q * kd + ((afv * (0x1p-48 + 0x1p-52) + 0x1p-1022) +
+                              (fabs(dv) * 0x1p-48 + 0x1p-1022) * hx));
   return l;
 }
+/* sin(x0) and cos(x0) from one libm call: glibc's sincos (same algorithms and error
+   bounds as sin and cos). Called explicitly because shaders are compiled with errno
+   semantics, under which the compiler does not merge sin and cos itself. C++ sees the
+   declaration of <math.h> (_GNU_SOURCE); C declares it here (compatible with glibc's). */
+#if defined(__GLIBC__) && (!defined(__cplusplus) || defined(_GNU_SOURCE))
+#ifndef __cplusplus
+extern void sincos(double x, double *s, double *c);
+#endif
+#define SLRT_SINCOS(x, s, c) sincos((x), (s), (c))
+#else
+#define SLRT_SINCOS(x, s, c) (*(s) = sin(x), *(c) = cos(x))
+#endif
+
 /** sin over a form of centre x0 with every value within hx <= 0.5 of x0. */
 static inline slrt_lin slrt_lin_sin_small(double x0, double hx) {
-  return slrt_lin_sincos_small(hx, sin(x0), cos(x0));
+  double s, c;
+  SLRT_SINCOS(x0, &s, &c);
+  return slrt_lin_sincos_small(hx, s, c);
 }
 /** cos over a form of centre x0 with every value within hx <= 0.5 of x0. */
 static inline slrt_lin slrt_lin_cos_small(double x0, double hx) {
-  return slrt_lin_sincos_small(hx, cos(x0), -sin(x0));
+  double s, c;
+  SLRT_SINCOS(x0, &s, &c);
+  return slrt_lin_sincos_small(hx, c, -s);
 }
 
 #ifdef __cplusplus

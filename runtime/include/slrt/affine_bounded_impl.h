@@ -10,6 +10,26 @@
  * (+2^-1075 per product for underflow) is added to r (docs/runtime-math.md 4).
  */
 
+#ifndef SLRT_UNLIKELY
+/* The overflow and exact-zero exits are cold: laid out as branches, not selects. */
+#if defined(__GNUC__) || defined(__clang__)
+#define SLRT_UNLIKELY(x) __builtin_expect(!!(x), 0)
+#else
+#define SLRT_UNLIKELY(x) (x)
+#endif
+#endif
+
+/* mul for K = 8 is always inlined: clang leaves it out of line, and a call passes the
+   two 80-byte forms by value through the stack, where the callee's 16-byte loads at
+   offset 8 straddle the caller's 16-byte stores (a store-forwarding stall per load;
+   the expression benchmark ran 30 % slower). K = 2 and 4 are inlined by clang anyway. */
+#undef SLRT_AAK_MUL_INLINE
+#if SLRT_AAK_K > 4 && (defined(__GNUC__) || defined(__clang__))
+#define SLRT_AAK_MUL_INLINE __attribute__((always_inline))
+#else
+#define SLRT_AAK_MUL_INLINE
+#endif
+
 /** A bounded affine form with SLRT_AAK_K symbol slots. */
 typedef struct SLRT_AAK_T {
   double c;
@@ -82,23 +102,34 @@ static inline SLRT_AAK_T SLRT_AAK(fin)(SLRT_AAK_T z, double s) {
     return SLRT_AAK(entire)();
   return z;
 }
+/** Keeps the invariant for an operation whose radius is non-finite (inf or NaN) whenever
+ *  a component overflowed or became NaN (each operation below bounds its rounding by a
+ *  sum that is >= every |component|, docs/runtime-math.md 4.1): one test on r. r = inf
+ *  is the entire line already, so nothing is lost by returning entire(). */
+static inline SLRT_AAK_T SLRT_AAK(fin_r)(SLRT_AAK_T z) {
+  if (SLRT_UNLIKELY(!(z.r <= DBL_MAX)))
+    return SLRT_AAK(entire)();
+  return z;
+}
 
 /* ---- affine operations -------------------------------------------------------------- */
 
+/** a + b: coefficient-wise; the rounding errors exactly (TwoSum), so an exact addition
+ *  adds nothing and x - x is exactly 0. r = ((a.r + b.r) + e) (1 + 2^-49): the inputs'
+ *  radii, which usually arrive last, go through two additions only. An overflowing
+ *  component makes its TwoSum error NaN, so r is non-finite. */
 static inline SLRT_AAK_T SLRT_AAK(add)(SLRT_AAK_T a, SLRT_AAK_T b) {
   SLRT_AAK_T z;
-  double s, e;
+  double e;
   int i;
   z.c = a.c + b.c;
-  s = fabs(z.c);
   e = slrt_two_sum_err(a.c, b.c, z.c);
   for (i = 0; i < SLRT_AAK_K; ++i) {
     z.x[i] = a.x[i] + b.x[i];
-    s += fabs(z.x[i]);
     e += slrt_two_sum_err(a.x[i], b.x[i], z.x[i]);
   }
-  z.r = (a.r + b.r + e) * (1.0 + 0x1p-49);
-  return SLRT_AAK(fin)(z, s);
+  z.r = ((a.r + b.r) + e) * (1.0 + 0x1p-49);
+  return SLRT_AAK(fin_r)(z);
 }
 static inline SLRT_AAK_T SLRT_AAK(neg)(SLRT_AAK_T a) {
   int i;
@@ -107,8 +138,19 @@ static inline SLRT_AAK_T SLRT_AAK(neg)(SLRT_AAK_T a) {
     a.x[i] = -a.x[i];
   return a;
 }
+/** a - b = a + (-b) (negation is exact), written out so that no negation is formed. */
 static inline SLRT_AAK_T SLRT_AAK(sub)(SLRT_AAK_T a, SLRT_AAK_T b) {
-  return SLRT_AAK(add)(a, SLRT_AAK(neg)(b));
+  SLRT_AAK_T z;
+  double e;
+  int i;
+  z.c = a.c - b.c;
+  e = slrt_two_sum_err(a.c, -b.c, z.c);
+  for (i = 0; i < SLRT_AAK_K; ++i) {
+    z.x[i] = a.x[i] - b.x[i];
+    e += slrt_two_sum_err(a.x[i], -b.x[i], z.x[i]);
+  }
+  z.r = ((a.r + b.r) + e) * (1.0 + 0x1p-49);
+  return SLRT_AAK(fin_r)(z);
 }
 /** a + k for a scalar k. */
 static inline SLRT_AAK_T SLRT_AAK(addc)(SLRT_AAK_T a, double k) {
@@ -117,7 +159,7 @@ static inline SLRT_AAK_T SLRT_AAK(addc)(SLRT_AAK_T a, double k) {
   a.c = c;
   return SLRT_AAK(fin)(a, fabs(c));
 }
-/** a * k for a scalar k. */
+/** a * k for a scalar k (s = sum |z_i| including |c| bounds every component). */
 static inline SLRT_AAK_T SLRT_AAK(scale)(SLRT_AAK_T a, double k) {
   SLRT_AAK_T z;
   double s;
@@ -131,28 +173,30 @@ static inline SLRT_AAK_T SLRT_AAK(scale)(SLRT_AAK_T a, double k) {
     s += fabs(z.x[i]);
   }
   z.r = slrt_rad_up(fabs(k) * a.r + s * 0x1p-52);
-  return SLRT_AAK(fin)(z, s);
+  return SLRT_AAK(fin_r)(z);
 }
-/** Applies a linear approximation: alpha (a - a.c) + [c - d, c + d]. */
+/** Applies a linear approximation: alpha (a - a.c) + [c - d, c + d]. The centre l.c is
+ *  exact; s = sum |z_i| bounds the coefficients (their rounding and overflow). l.d, the
+ *  band's error, is added last: it is the late operand when the band follows a libm
+ *  call. */
 static inline SLRT_AAK_T SLRT_AAK(lin)(SLRT_AAK_T a, slrt_lin l) {
   SLRT_AAK_T z;
-  double s;
+  double s = 0.0;
   int i;
-  if (!(l.d <= DBL_MAX))
+  if (SLRT_UNLIKELY(!(l.d <= DBL_MAX) || !(fabs(l.c) <= DBL_MAX)))
     return SLRT_AAK(entire)();
-  if (l.alpha == 0.0) {
+  if (SLRT_UNLIKELY(l.alpha == 0.0)) {
     z = SLRT_AAK(const)(l.c);
     z.r = l.d;
     return z;
   }
   z.c = l.c;
-  s = fabs(z.c);
   for (i = 0; i < SLRT_AAK_K; ++i) {
     z.x[i] = a.x[i] * l.alpha;
     s += fabs(z.x[i]);
   }
-  z.r = slrt_rad_up(fabs(l.alpha) * a.r + l.d + s * 0x1p-52);
-  return SLRT_AAK(fin)(z, s);
+  z.r = slrt_rad_up(l.d + (fabs(l.alpha) * a.r + s * 0x1p-52));
+  return SLRT_AAK(fin_r)(z);
 }
 
 /* ---- multiplication and division ------------------------------------------------------ */
@@ -172,15 +216,18 @@ static inline int SLRT_AAK(is_zero)(SLRT_AAK_T a) {
  *  split into its diagonal, sum a_i b_i e_i^2 in [N, P] (centre (P+N)/2 = sum a_i b_i / 2,
  *  radius D/2 with D = sum |a_i b_i|), and the rest, bounded by ua ub - D, where
  *  ua = sum |a_i| + a.r. This is never worse than the paper's ua ub.
+ *  The radius |a.c| b.r + |b.c| a.r + ua ub - D/2 is evaluated as
+ *  a.r (|b.c| + b.r + sb) + b.r (|a.c| + sa) + (sa sb - D/2) (the same real number), so
+ *  each input radius is one product and two additions away from r
+ *  (docs/runtime-math.md 4.3).
  *  An exact 0 times anything (even the entire line, whose radius is infinite but
  *  whose values are finite reals) is exactly 0; without this rule 0 * inf in the
- *  radius would give NaN and so the entire line. */
-static inline SLRT_AAK_T SLRT_AAK(mul)(SLRT_AAK_T a, SLRT_AAK_T b) {
+ *  radius would give NaN and so the entire line. The rounding bounds |a.c| sb + |b.c| sa
+ *  and cmag are >= every |coefficient| and |centre|, so an overflow makes r non-finite. */
+static inline SLRT_AAK_MUL_INLINE SLRT_AAK_T SLRT_AAK(mul)(SLRT_AAK_T a, SLRT_AAK_T b) {
   SLRT_AAK_T z;
-  double sa = 0, sb = 0, diag = 0, dabs = 0, s, ua, ub, quad, cmag;
+  double sa = 0, sb = 0, diag = 0, dabs = 0, aac, abc, va, wb, pq, quad, pc, cmag;
   int i;
-  if (SLRT_AAK(is_zero)(a) || SLRT_AAK(is_zero)(b))
-    return SLRT_AAK(const)(0.0);
   for (i = 0; i < SLRT_AAK_K; ++i) {
     double p = a.x[i] * b.x[i];
     diag += p;
@@ -189,19 +236,22 @@ static inline SLRT_AAK_T SLRT_AAK(mul)(SLRT_AAK_T a, SLRT_AAK_T b) {
     sb += fabs(b.x[i]);
     z.x[i] = a.c * b.x[i] + b.c * a.x[i];
   }
-  z.c = a.c * b.c + 0.5 * diag;
-  cmag = fabs(a.c * b.c) + 0.5 * dabs;
-  s = fabs(z.c);
-  for (i = 0; i < SLRT_AAK_K; ++i)
-    s += fabs(z.x[i]);
-  ua = a.r + sa;
-  ub = b.r + sb;
-  quad = ua * ub;
-  quad = quad - 0.5 * dabs + quad * 0x1p-48; /* (3K+5) u <= 32 u for K <= 8 */
+  aac = fabs(a.c);
+  abc = fabs(b.c);
+  va = aac + sa;        /* |a.c| + sa */
+  wb = abc + (b.r + sb); /* |b.c| + ub */
+  /* is_zero(a), is_zero(b): a sum of nonnegative terms is 0 exactly when every term is */
+  if (SLRT_UNLIKELY(slrt_min(va + a.r, wb) == 0.0))
+    return SLRT_AAK(const)(0.0);
+  pc = a.c * b.c;
+  z.c = pc + 0.5 * diag;
+  cmag = fabs(pc) + 0.5 * dabs;
+  pq = sa * sb;
+  quad = pq - 0.5 * dabs + pq * 0x1p-48; /* >= sa sb - D/2: (3K+5) u <= 32 u, K <= 8 */
   /* rounding: centre <= 2^-49 cmag, coefficients <= 2^-50 (|a.c| sb + |b.c| sa) */
-  z.r = slrt_rad_up(fabs(a.c) * b.r + fabs(b.c) * a.r + quad + cmag * 0x1p-49 +
-                    (fabs(a.c) * sb + fabs(b.c) * sa) * 0x1p-50);
-  return SLRT_AAK(fin)(z, s);
+  z.r = slrt_rad_up((a.r * wb + b.r * va) +
+                    ((quad + cmag * 0x1p-49) + (aac * sb + abc * sa) * 0x1p-50));
+  return SLRT_AAK(fin_r)(z);
 }
 
 /** a / k for a scalar k (k = 0 gives the entire line). */
@@ -218,7 +268,7 @@ static inline SLRT_AAK_T SLRT_AAK(divc)(SLRT_AAK_T a, double k) {
     s += fabs(z.x[i]);
   }
   z.r = slrt_rad_up(a.r / fabs(k) + s * 0x1p-52);
-  return SLRT_AAK(fin)(z, s);
+  return SLRT_AAK(fin_r)(z);
 }
 
 /** A weight: 1 or 0 when decided, else 1/2 + 1/2 e_err. */

@@ -135,6 +135,7 @@ void runAA(const FnCase &F, T (*Fn)(const T *), int M, int N, const char *Mode) 
       }
     }
   }
+  ::testing::Test::RecordProperty("checked_points", static_cast<int>(Checked));
   EXPECT_EQ(Violations, 0) << First.str();
   EXPECT_GT(Checked, N / 4) << "too few points inside the domain";
 }

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 using namespace slrt_test;
@@ -209,6 +210,75 @@ TEST(Tightness, WidthTable) {
     EXPECT_LE(FI, Row.IAFactor) << Row.Fn << " [" << Row.Lo << ", " << Row.Hi << "]";
     EXPECT_LE(FA, Row.AAFactor) << Row.Fn << " [" << Row.Lo << ", " << Row.Hi << "]";
   }
+}
+
+
+// ---- bounded core operations: the one-test overflow rule and the exact-zero rule ----
+// (affine_bounded_impl.h, docs/runtime-math.md 4.1 and 4.3: every operation tests only
+// r, relying on its rounding bound to be infinite or NaN whenever a component overflowed)
+
+template <class T> void expectEntireAndFinite(const T &Z, const char *What) {
+  EXPECT_TRUE(std::isfinite(Z.c)) << What;
+  for (double X : Z.x)
+    EXPECT_TRUE(std::isfinite(X)) << What;
+  EXPECT_EQ(Z.r, HUGE_VAL) << What;
+  slrt_interval R = ov::range(Z);
+  EXPECT_EQ(R.lo, -HUGE_VAL) << What;
+  EXPECT_EQ(R.hi, HUGE_VAL) << What;
+}
+
+template <class T, T (*Input)(double, double, int), T (*Add)(T, T), T (*Sub)(T, T),
+          T (*Mul)(T, T), T (*Scale)(T, double), T (*Divc)(T, double),
+          T (*Lin)(T, slrt_lin), T (*Const)(double)>
+void overflowCases() {
+  const double Big = 0x1.8p1023; // 0.75 DBL_MAX
+  T X = Input(Big, Big / 2, 0);
+  expectEntireAndFinite(Add(X, X), "add: centre and coefficient overflow");
+  expectEntireAndFinite(Add(Input(1.0, Big, 0), Input(1.0, Big, 0)), "add: coefficient");
+  expectEntireAndFinite(Add(Input(Big, 1.0, 0), Input(Big, 1.0, 1)), "add: centre only");
+  expectEntireAndFinite(Sub(X, Input(-Big, 1.0, 1)), "sub: centre");
+  expectEntireAndFinite(Mul(Input(1e300, 1.0, 0), Input(1.0, 1e10, 1)), "mul: coefficient");
+  expectEntireAndFinite(Mul(Const(1e200), Const(1e200)), "mul: centre");
+  expectEntireAndFinite(Mul(Input(0.0, 1e200, 0), Input(0.0, 1e200, 1)), "mul: quadratic");
+  expectEntireAndFinite(Scale(Input(1.0, 1e300, 0), 1e10), "scale");
+  expectEntireAndFinite(Divc(Input(1.0, 1e300, 0), 1e-10), "divc");
+  slrt_lin Steep = {1e10, 0.0, 0.0}, BadC = {1.0, HUGE_VAL, 0.0};
+  expectEntireAndFinite(Lin(Input(0.0, 1e300, 0), Steep), "lin: coefficient");
+  expectEntireAndFinite(Lin(Input(0.0, 1.0, 0), BadC), "lin: non-finite centre");
+}
+
+TEST(BoundedCoreOps, OverflowGivesTheEntireLineWithFiniteComponents) {
+  overflowCases<slrt_aa2, slrt_aa2_input, slrt_aa2_add, slrt_aa2_sub, slrt_aa2_mul,
+                slrt_aa2_scale, slrt_aa2_divc, slrt_aa2_lin, slrt_aa2_const>();
+  overflowCases<slrt_aa4, slrt_aa4_input, slrt_aa4_add, slrt_aa4_sub, slrt_aa4_mul,
+                slrt_aa4_scale, slrt_aa4_divc, slrt_aa4_lin, slrt_aa4_const>();
+  overflowCases<slrt_aa8, slrt_aa8_input, slrt_aa8_add, slrt_aa8_sub, slrt_aa8_mul,
+                slrt_aa8_scale, slrt_aa8_divc, slrt_aa8_lin, slrt_aa8_const>();
+}
+
+TEST(BoundedCoreOps, ExactZeroRuleFromTheRadiusSums) {
+  // exactly 0 times a form or the entire line is exactly 0; 0 +- r (r > 0) is not zero
+  slrt_aa2 Zero = slrt_aa2_const(0.0), E = slrt_aa2_entire();
+  slrt_aa2 X = slrt_aa2_input(0.5, 0.25, 1);
+  for (slrt_aa2 Z : {slrt_aa2_mul(Zero, X), slrt_aa2_mul(X, Zero), slrt_aa2_mul(Zero, E),
+                     slrt_aa2_mul(E, Zero)}) {
+    EXPECT_EQ(Z.c, 0.0);
+    EXPECT_EQ(Z.x[0], 0.0);
+    EXPECT_EQ(Z.x[1], 0.0);
+    EXPECT_EQ(Z.r, 0.0);
+  }
+  slrt_aa2 Small = Zero;
+  Small.r = 0x1p-1074;
+  expectEntireAndFinite(slrt_aa2_mul(Small, E), "tiny radius times the entire line");
+  slrt_aa2 Slot = Zero;
+  Slot.x[1] = 0x1p-1074;
+  expectEntireAndFinite(slrt_aa2_mul(E, Slot), "tiny coefficient times the entire line");
+  // sums of constants and of inputs in disjoint slots stay exact (TwoSum in add)
+  slrt_interval R = slrt_aa2_range(slrt_aa2_add(slrt_aa2_const(0.5), slrt_aa2_const(0.25)));
+  EXPECT_EQ(R.lo, 0.75);
+  EXPECT_EQ(R.hi, 0.75);
+  slrt_aa2 UV = slrt_aa2_add(slrt_aa2_input(0.25, 0.125, 0), slrt_aa2_input(2.0, -0.75, 1));
+  EXPECT_EQ(UV.r, 0.0);
 }
 
 } // namespace

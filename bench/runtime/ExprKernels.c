@@ -1,0 +1,45 @@
+/* ExprKernels.c -- the benchmark expression x*x - x + sin(y)*x as emitted code runs it.
+ *
+ * Contract: slrt_bench_expr_MODE(x, y) returns the expression in that mode (double, IA,
+ * AA bounded K = 2, 4, 8, AA full). This file is C99 and CMake compiles it with the
+ * flags sampler/ShaderLoader.cpp gives generated shaders (-O2 -ffp-contract=off
+ * -fno-fast-math, and -fmath-errno, the C default, undoing the library's
+ * -fno-math-errno), so the runtime calls inline (or not) into one function exactly as
+ * they do in a compiled shader, and libm sin is the same call a point-mode shader
+ * makes. The functions are external, so each benchmark iteration pays one call with
+ * the operands passed by value, as a shader pays for loading its inputs.
+ */
+#include "slrt/affine.h"
+#include "slrt/interval.h"
+
+#include <math.h>
+
+double slrt_bench_expr_double(double x, double y);
+slrt_interval slrt_bench_expr_ia(slrt_interval x, slrt_interval y);
+slrt_aa2 slrt_bench_expr_aa2(slrt_aa2 x, slrt_aa2 y);
+slrt_aa4 slrt_bench_expr_aa4(slrt_aa4 x, slrt_aa4 y);
+slrt_aa8 slrt_bench_expr_aa8(slrt_aa8 x, slrt_aa8 y);
+slrt_aaf slrt_bench_expr_aaf(slrt_aaf x, slrt_aaf y);
+
+double slrt_bench_expr_double(double x, double y) { return x * x - x + sin(y) * x; }
+
+slrt_interval slrt_bench_expr_ia(slrt_interval x, slrt_interval y) {
+  slrt_interval v1 = slrt_ia_mul(x, x);
+  slrt_interval v2 = slrt_ia_sub(v1, x);
+  slrt_interval v3 = slrt_ia_sin(y);
+  slrt_interval v4 = slrt_ia_mul(v3, x);
+  return slrt_ia_add(v2, v4);
+}
+
+#define SLRT_BENCH_EXPR_AA(P)                                                            \
+  slrt_##P slrt_bench_expr_##P(slrt_##P x, slrt_##P y) {                                 \
+    slrt_##P v1 = slrt_##P##_mul(x, x);                                                  \
+    slrt_##P v2 = slrt_##P##_sub(v1, x);                                                 \
+    slrt_##P v3 = slrt_##P##_sin(y);                                                     \
+    slrt_##P v4 = slrt_##P##_mul(v3, x);                                                 \
+    return slrt_##P##_add(v2, v4);                                                       \
+  }
+SLRT_BENCH_EXPR_AA(aa2)
+SLRT_BENCH_EXPR_AA(aa4)
+SLRT_BENCH_EXPR_AA(aa8)
+SLRT_BENCH_EXPR_AA(aaf)
