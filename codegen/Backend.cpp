@@ -13,18 +13,22 @@
 #include "frontend/Lowering.h"
 #include "ir/Printer.h"
 #include "ir/Verifier.h"
+#include "passes/DerivativeAnalysis.h"
 
 namespace slc {
 namespace codegen {
 
-/// One line of statistics about \p M.
-static void printStats(const ir::Module &M, llvm::StringRef Stage) {
+/// One line of statistics about \p M; with \p Marked (derivatives still calls:
+/// -deriv=ad or -defer-derivatives, after lowering) also how many values carry
+/// derivatives (passes/DerivativeAnalysis.h) against all values.
+static void printStats(ir::Module &M, llvm::StringRef Stage, bool Marked = false) {
   for (const auto &F : M.funcs()) {
-    unsigned Ops = 0, Values = 0, Varying = 0, Streams = 0, Regions = 0;
+    unsigned Ops = 0, Values = 0, Varying = 0, Streams = 0, Regions = 0, Inputs = 0;
     F->walk([&](ir::Op &O) {
       ++Ops;
       Regions += O.numRegions() ? 1 : 0;
       Streams += (O.code() == ir::OpCode::StreamU || O.code() == ir::OpCode::StreamV);
+      Inputs += (O.code() == ir::OpCode::InputDu || O.code() == ir::OpCode::InputDv);
       for (unsigned I = 0; I < O.numResults(); ++I) {
         ++Values;
         Varying += O.result(I)->isVarying();
@@ -32,7 +36,15 @@ static void printStats(const ir::Module &M, llvm::StringRef Stage) {
     });
     llvm::errs() << "slc-stats: @" << F->name() << " " << Stage << ": " << Ops
                  << " ops, " << Values << " values (" << Varying << " varying), "
-                 << Regions << " region ops, " << Streams << " derivative stream reads\n";
+                 << Regions << " region ops, " << Streams << " derivative stream reads, "
+                 << Inputs << " input derivative reads\n";
+    if (Marked) {
+      passes::DerivativeInfo Info =
+          passes::analyzeDerivatives(*F, passes::derivativeOptions().ForceDerivs);
+      llvm::errs() << "slc-stats: @" << F->name() << " " << Stage << ": "
+                   << Info.Marked.size() << " of " << Info.NumValues
+                   << " values carry derivatives\n";
+    }
   }
 }
 
@@ -41,7 +53,7 @@ static bool runPipeline(ir::Module &M, const TranslationUnit &TU,
   passes::PassManager PM(Opts.PassOptions);
   std::string Err;
   std::string List =
-      Opts.Passes.empty() ? passes::pipelineString(Opts.Mode) : Opts.Passes;
+      Opts.Passes.empty() ? passes::pipelineString(Opts.Mode, Opts.DerivAD) : Opts.Passes;
   if (!PM.addPipeline(List, Err)) {
     Diags.error(TU.getLoc(), Err);
     return false;
@@ -49,7 +61,14 @@ static bool runPipeline(ir::Module &M, const TranslationUnit &TU,
   std::string ErrText;
   llvm::raw_string_ostream ErrOS(ErrText);
   llvm::raw_ostream &Dump = Opts.DumpStream ? *Opts.DumpStream : llvm::errs();
-  if (!PM.run(M, Dump, ErrOS)) {
+  // The derivative passes read the process-wide options: set the expansion for
+  // this compilation only (the sampler compiles dd and ad builds in one process).
+  passes::DerivativeOptions &DOpts = passes::derivativeOptions();
+  bool SavedAD = DOpts.UseAD;
+  DOpts.UseAD = Opts.DerivAD;
+  bool Ok = PM.run(M, Dump, ErrOS);
+  DOpts.UseAD = SavedAD;
+  if (!Ok) {
     Diags.error(TU.getLoc(), "internal error: the IR failed verification during the "
                              "pipeline:\n" + ErrOS.str());
     return false;
@@ -60,7 +79,7 @@ static bool runPipeline(ir::Module &M, const TranslationUnit &TU,
 bool compileToC(const TranslationUnit &TU, const SemaInfo &Info, DiagnosticsEngine &Diags,
                 const BackendOptions &Opts, llvm::raw_ostream &Out) {
   const ModeDescriptor *Mode = Opts.Mode == passes::ArithMode::Affine
-                                   ? affineMode(Opts.AASymbols)
+                                   ? affineMode(Opts.AASymbols, Opts.AAMixed)
                                    : lookupMode(Opts.Mode);
   if (!Mode && !Opts.EmitIR) {
     Diags.error(TU.getLoc(), "--aa-symbols must be 2, 4 or 8 (got " +
@@ -68,7 +87,7 @@ bool compileToC(const TranslationUnit &TU, const SemaInfo &Info, DiagnosticsEngi
     return false;
   }
   LowerOptions LOpts;
-  LOpts.ExpandDerivatives = !Opts.DeferDerivatives;
+  LOpts.ExpandDerivatives = !Opts.DeferDerivatives && !Opts.DerivAD;
   std::unique_ptr<ir::Module> M = lowerTranslationUnit(TU, Info, Diags, LOpts);
   if (!M)
     return false;
@@ -85,7 +104,7 @@ bool compileToC(const TranslationUnit &TU, const SemaInfo &Info, DiagnosticsEngi
     return true;
   }
   if (Opts.Stats)
-    printStats(*M, "after lowering");
+    printStats(*M, "after lowering", !LOpts.ExpandDerivatives);
   if (!runPipeline(*M, TU, Diags, Opts))
     return false;
   if (Opts.Stats)
@@ -105,6 +124,7 @@ bool compileToC(const TranslationUnit &TU, const SemaInfo &Info, DiagnosticsEngi
   std::vector<std::string> Warnings;
   EmitOptions EOpts;
   EOpts.Slots = Opts.AASlots;
+  EOpts.DerivAD = Opts.DerivAD;
   EOpts.Warnings = &Warnings;
   const ir::Func &F = *M->funcs().front();
   if (!emitShaderC(F, *Mode, EOpts, Out, Err)) {
@@ -128,8 +148,10 @@ bool runBackend(CompilerSession &Session, const DriverOptions &Opts,
   B.EmitIRUnopt = Opts.EmitIRUnopt;
   if (Opts.AAPolicy == "full") {
     B.AASymbols = 0;
-  } else if (Opts.AAPolicy == "bounded") {
+    B.AAMixed = false;
+  } else if (Opts.AAPolicy == "bounded" || Opts.AAPolicy == "mixed") {
     B.AASymbols = Opts.AASymbols;
+    B.AAMixed = Opts.AAPolicy == "mixed";
     if (B.AASymbols != 2 && B.AASymbols != 4 && B.AASymbols != 8) {
       Session.Diags.error(llvm::SMLoc(), "--aa-symbols must be 2, 4 or 8 (got " +
                                              std::to_string(Opts.AASymbols) + ")");
@@ -137,7 +159,7 @@ bool runBackend(CompilerSession &Session, const DriverOptions &Opts,
     }
   } else {
     Session.Diags.error(llvm::SMLoc(), "unknown --aa-policy '" + Opts.AAPolicy +
-                                           "' (expected full or bounded)");
+                                           "' (expected mixed, bounded or full)");
     return false;
   }
   if (Opts.AASlots == "none") {
@@ -153,6 +175,7 @@ bool runBackend(CompilerSession &Session, const DriverOptions &Opts,
   B.PassOptions.VerifyEach = Opts.VerifyEach;
   B.Stats = Opts.Stats;
   B.DeferDerivatives = Opts.DeferDerivatives;
+  B.DerivAD = passes::derivativeOptions().UseAD; // -deriv=ad (a pass option)
   if (!Session.TU)
     return false;
   return compileToC(*Session.TU, Session.Sema, Session.Diags, B, Out);

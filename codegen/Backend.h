@@ -39,6 +39,12 @@ struct BackendOptions {
   /// -defer-derivatives: leave the derivative builtins as calls for the
   /// derivative-expansion pass (which -passes= must then include).
   bool DeferDerivatives = false;
+  /// -deriv=ad: derivatives by forward-mode AD (passes/DerivativeExpansion.h) in
+  /// every mode. The lowering then leaves the derivative builtins as calls, the
+  /// pipeline's derivative-expansion runs the ad expansion, and the descriptor's
+  /// deriv_mode is 1 (at_du / at_dv hold the partial derivatives of the globals).
+  /// False (dd): today's divided differences, unchanged.
+  bool DerivAD = false;
   /// Run the IR verifier after lowering (always on in tests).
   bool Verify = true;
   /// Print IR statistics (ops, values, varying values, derivative stream reads)
@@ -46,6 +52,8 @@ struct BackendOptions {
   bool Stats = false;
   /// AA: the bounded policy's slot count K (2, 4, 8), or 0 for the full policy.
   int AASymbols = DefaultAASymbols;
+  /// AA: the mixed types (the bounded form of AASymbols plus an interval hull).
+  bool AAMixed = DefaultAAMixed;
   /// AA bounded: how the slots after e_u and e_v are given out.
   SlotPolicy AASlots = SlotPolicy::FanOut;
 };

@@ -162,8 +162,13 @@ void Emitter::fail(const std::string &Msg) {
 
 void Emitter::countUses(const ir::Region &R) {
   for (const auto &O : R.ops()) {
+    // `unbounded %x` and `input.du/dv %x` name x without reading its C local (the
+    // first is the whole line, the second reads st->at_du / at_dv or is 0).
+    bool ReadsOperands = O->code() != OpCode::Unbounded &&
+                         O->code() != OpCode::InputDu && O->code() != OpCode::InputDv;
     for (ir::Value *V : O->operands())
-      Used.insert(V);
+      if (ReadsOperands)
+        Used.insert(V);
     for (unsigned I = 0; I < O->numRegions(); ++I)
       countUses(O->region(I));
   }

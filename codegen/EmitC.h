@@ -38,6 +38,9 @@ enum class SlotPolicy {
 /// Options of one emission.
 struct EmitOptions {
   SlotPolicy Slots = SlotPolicy::FanOut;
+  /// -deriv=ad: the descriptor's deriv_mode is 1 (at_du / at_dv are the partial
+  /// derivatives of the globals, read by `input.du` / `input.dv`).
+  bool DerivAD = false;
   /// When set, receives warnings (constructs emitted soundly but uselessly wide).
   std::vector<std::string> *Warnings = nullptr;
 };

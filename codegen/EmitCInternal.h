@@ -79,6 +79,7 @@ public:
   void emitTemplated(const ir::Op &O);
   void emitCall(const ir::Op &O);
   void emitStream(const ir::Op &O);
+  void emitInputDeriv(const ir::Op &O);
   void voidUnmentioned(const ir::Op &O, const std::string &Text);
   void emitAggregate(const ir::Op &O);
   void emitTransform(const ir::Op &O);
@@ -114,6 +115,12 @@ public:
   const std::vector<std::string> *CurResults = nullptr;
   unsigned long GlobalsRead = 0, GlobalsWritten = 0;
   bool NeedsDerivs = false, UsesLighting = false;
+  /// Which reading of at_du / at_dv the body uses: stream.u/v (dd: the globals at
+  /// the shifted points) or input.du/dv (ad: their partial derivatives).
+  bool ReadsStreams = false, ReadsInputDerivs = false;
+  /// The descriptor's deriv_mode: 1 (ad) when the body reads input derivatives, or
+  /// under -deriv=ad when it reads no streams either.
+  bool derivModeAD() const { return ReadsInputDerivs || (Opts.DerivAD && !ReadsStreams); }
 };
 
 /// Index of a shading global in slrt_global_id (ir/Globals.def order), or -1.

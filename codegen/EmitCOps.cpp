@@ -481,6 +481,9 @@ void Emitter::openRangeLightSource(const ir::Op &O, const std::string &W) {
     line(std::string(Mode.FloatType) + " " + W + " = " + P + "solar_admit(" + Axis + ", " +
          Angle + ", &lightL);");
   }
+  // The host reads the admission (slrt/abi.h, light_admit) to tell a light that
+  // surely reaches the area from one that may not.
+  line("st->light_admit = " + P + "or(st->light_admit, " + W + ");");
   line("if (" + rangeOf(W) + ".hi >= 0.5) {");
   ++Indent;
   line("st->g.L = lightL;");
@@ -561,6 +564,10 @@ void Emitter::emitStream(const ir::Op &O) {
   if (!Def || Def->code() != OpCode::Global)
     return define(O.result(), name(X));
   NeedsDerivs = true;
+  ReadsStreams = true;
+  if (ReadsInputDerivs)
+    return fail("the IR mixes divided-difference streams (stream.u/v) with input "
+                "derivatives (input.du/dv): at_du / at_dv can hold only one of them");
   int Id = globalId(Def->symbol());
   if (Id >= 0)
     GlobalsShifted |= 1ul << Id;
@@ -568,6 +575,34 @@ void Emitter::emitStream(const ir::Op &O) {
                       (O.code() == OpCode::StreamU ? "at_du" : "at_dv") + "->" +
                       Def->symbol();
   define(O.result(), globalRead(Field, Def->symbol(), O.result()->type()));
+}
+
+/// -deriv=ad: the partial derivative d/du or d/dv of a global, which the host puts
+/// in at_du / at_dv (descriptor deriv_mode 1) in the shader's arithmetic. A
+/// parameter has one value per evaluation (the host supplies no primitive
+/// variables, so a varying parameter is constant over the surface element, as the
+/// dd streams also take it): its derivative is 0.
+void Emitter::emitInputDeriv(const ir::Op &O) {
+  const ir::Value *X = O.operand(0);
+  const ir::Op *Def = X->owner();
+  const ir::Type &T = O.result()->type();
+  if (X->kind() == ir::Value::Kind::Param)
+    return define(O.result(), convert(zero(T), T.withDetail(ir::Detail::Uniform), T));
+  if (!Def || Def->code() != OpCode::Global)
+    return fail(std::string(O.name()) + " of a value that is neither a global nor a "
+                "parameter: the host supplies derivatives of inputs only");
+  NeedsDerivs = true;
+  ReadsInputDerivs = true;
+  if (ReadsStreams)
+    return fail("the IR mixes divided-difference streams (stream.u/v) with input "
+                "derivatives (input.du/dv): at_du / at_dv can hold only one of them");
+  int Id = globalId(Def->symbol());
+  if (Id >= 0)
+    GlobalsShifted |= 1ul << Id;
+  std::string Field = std::string("st->") +
+                      (O.code() == OpCode::InputDu ? "at_du" : "at_dv") + "->" +
+                      Def->symbol();
+  define(O.result(), globalRead(Field, Def->symbol(), T));
 }
 
 void Emitter::emitOp(const ir::Op &O) {
@@ -600,8 +635,7 @@ void Emitter::emitOp(const ir::Op &O) {
     return line("/* loopcap.hit: point mode has no loop-cap counter */");
   case OpCode::InputDu:
   case OpCode::InputDv:
-    return fail(std::string("input derivatives (-deriv=ad) are not in the ") + Mode.Name +
-                "-mode ABI: use -deriv=dd");
+    return emitInputDeriv(O);
   case OpCode::Call:
     return emitCall(O);
   case OpCode::StreamU:

@@ -94,6 +94,14 @@ std::string Emitter::globalRead(const std::string &Field, const std::string &Sym
 }
 
 std::string Emitter::entireOf(const ir::Type &T) {
+  if (!range() && T.isVarying() && (T.isFloat() || T.isTriple())) {
+    // Point mode (-deriv=ad's fallback derivative): the value is unknown at the
+    // point, so it is NaN, which propagates to the outputs (the soundness test
+    // counts NaN point values apart: they assert nothing).
+    if (T.isFloat())
+      return "NAN";
+    return "slrt_v3_splat(NAN)";
+  }
   if (!range() || !T.isVarying()) {
     fail("'unbounded' of a uniform value cannot be emitted");
     return "0";

@@ -54,6 +54,8 @@ struct ModeDescriptor {
   std::string Preamble;
   /// The value of the descriptor's aa_symbols (K, 0 = full, -1 = not AA).
   int AASymbols = -1;
+  /// AA: true for the mixed types slrt_amK (form plus interval hull).
+  bool AAMixed = false;
   /// Range modes: templates of builtins whose result is uniform but which read
   /// the range state (ambient()); consulted before the point table.
   llvm::StringMap<std::string> UniformBuiltinTemplates;
@@ -73,12 +75,14 @@ const ModeDescriptor &pointMode();
 const ModeDescriptor &intervalMode();
 
 /// The affine-mode descriptor for \p Symbols slots of the bounded policy (2, 4 or
-/// 8) or the full policy (0) (slrt/affine_k.h, codegen/AffineMode.cpp); null for
-/// another count.
-const ModeDescriptor *affineMode(int Symbols);
+/// 8) or the full policy (0) (slrt/affine_k.h, codegen/AffineMode.cpp), the mixed
+/// type of that K when \p Mixed (K = 2, 4, 8 only); null for another count.
+const ModeDescriptor *affineMode(int Symbols, bool Mixed = false);
 
 /// The default number of bounded affine slots (--aa-symbols).
 constexpr int DefaultAASymbols = 4;
+/// The default AA policy (--aa-policy): mixed (bounded forms plus interval hulls).
+constexpr bool DefaultAAMixed = true;
 
 /// The descriptor of \p Mode (affine: the default slot count), or null.
 const ModeDescriptor *lookupMode(passes::ArithMode Mode);

@@ -51,7 +51,7 @@ struct DriverOptions {
   std::string Mode = "point";
   /// --aa-policy=bounded|full (AA: fixed slots + error radius, or the paper's
   /// fresh symbol per nonaffine op).
-  std::string AAPolicy = "bounded";
+  std::string AAPolicy = "mixed";
   /// --aa-symbols=K: slots of the bounded policy (2, 4 or 8).
   int AASymbols = 4;
   /// --aa-slots=fanout|none: how the bounded policy gives out slots 2..K-1.

@@ -137,8 +137,12 @@ ir::Value *Lowerer::lowerBuiltin(const CallExpr &E, const BuiltinOverload &O) {
                           unsupportedReason(O.Name));
     return nullptr;
   case BuiltinLowering::Derivative:
-    if (!Opts.ExpandDerivatives)
+    if (!Opts.ExpandDerivatives) {
+      // filterstep's width becomes Du/Dv calls the derivative-expansion pass expands.
+      if (O.Name == "filterstep" && O.Params.size() == 2)
+        return lowerFilterstep(E);
       return lowerGenericCall(E, O);
+    }
     return lowerDerivCall(E, O, Done);
   case BuiltinLowering::Op:
   case BuiltinLowering::Texture:

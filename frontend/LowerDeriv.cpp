@@ -159,8 +159,16 @@ ir::Value *Lowerer::lowerFilterstep(const CallExpr &E) {
   }
   SourceLocation L = E.getLoc();
   ir::Type FT(ir::TypeKind::Float);
-  ir::Value *Wu = B->call("abs.ff", {difference(S, true, L)}, FT);
-  ir::Value *Wv = B->call("abs.ff", {difference(S, false, L)}, FT);
+  // Deferred derivatives (-defer-derivatives, -deriv=ad): |Du(s) du| + |Dv(s) dv| as
+  // calls for the derivative-expansion pass.
+  auto Step = [&](bool InU) {
+    if (Opts.ExpandDerivatives)
+      return difference(S, InU, L);
+    ir::Value *D = B->call(InU ? "Du.ff" : "Dv.ff", {S}, FT);
+    return B->mul(D, B->global(InU ? "du" : "dv"));
+  };
+  ir::Value *Wu = B->call("abs.ff", {Step(true)}, FT);
+  ir::Value *Wv = B->call("abs.ff", {Step(false)}, FT);
   ir::Value *W = B->add(Wu, Wv);
   if (Scale)
     W = B->mul(W, Scale);

@@ -23,12 +23,16 @@ using namespace ir;
 
 namespace {
 
-llvm::cl::opt<std::string> DerivModeOpt(
+enum class DerivMode { DD, AD };
+llvm::cl::opt<DerivMode> DerivModeOpt(
     "deriv",
     llvm::cl::desc("Derivative expansion: dd (divided differences, default) or ad"),
-    llvm::cl::value_desc("dd|ad"), llvm::cl::init("dd"),
+    llvm::cl::value_desc("dd|ad"), llvm::cl::init(DerivMode::DD),
+    llvm::cl::values(
+        clEnumValN(DerivMode::DD, "dd", "divided differences over du, dv (RenderMan)"),
+        clEnumValN(DerivMode::AD, "ad", "forward-mode automatic differentiation")),
     llvm::cl::callback(
-        [](const std::string &S) { derivativeOptions().UseAD = S == "ad"; }));
+        [](const DerivMode &M) { derivativeOptions().UseAD = M == DerivMode::AD; }));
 
 enum class Stream { U, V };
 

@@ -54,15 +54,19 @@
 // extract/insert/triple/cast; transform of a point's derivative as a vector;
 // blend/select pass the chosen companion; comparisons and weights have derivative 0
 // almost everywhere) and per builtin (sin cos tan asin acos atan exp log sqrt
-// inversesqrt abs radians degrees pow min max clamp mix length normalize; floor ceil
+// inversesqrt abs radians degrees pow min max clamp mix length distance
+// normalize; floor ceil
 // round step sign cellnoise: 0). Inputs: u, v seed 1/0, P seeds dPdu/dPdv, other
-// globals and parameters `input.du %x` / `input.dv %x` (supplied by the host). A
+// globals and parameters `input.du %x` / `input.dv %x` (supplied by the host; L,
+// Cl, Ol, set per light inside illuminance, have none: the fallback). A
 // builtin without a rule (noise, whose runtime has no gradient yet, and any other) is
 // the conservative fallback: its derivative is `unbounded` (the whole real line over
 // an area), with a warning naming it. Control flow: companions of if results and
 // loop-carried values are extra results / iteration arguments; the derivative is
 // that of the path the point takes. Du(f) = f.du, Dv(f) = f.dv, Deriv as above,
 // area(P) = length(P.du*du ^ P.dv*dv), calculatenormal(P) = P.du ^ P.dv.
+// Under `slc --deriv=ad` the lowering leaves the derivative builtins as calls in
+// every mode and the point pipeline runs this pass too (passes/Pipeline.cpp).
 // Example:
 //   %P = global P : varying point               %P  = global P : varying point
 //   %a = call @area(%P) : varying float   ==>   %Pu = stream.u %P : varying point

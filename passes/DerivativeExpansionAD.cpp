@@ -171,6 +171,8 @@ private:
       return B.global(S == DU ? "dPdu" : "dPdv");
     if (G == "du" || G == "dv")
       return nullptr; // the steps are constant over the surface element
+    if (G == "L" || G == "Cl" || G == "Ol") // set per light by the light loop: the
+      return fallback(B, O, "the light global '" + G + "'"); // host has no derivative
     return B.op(S == DU ? OpCode::InputDu : OpCode::InputDv, {O.result()});
   }
 
@@ -382,6 +384,13 @@ private:
     }
     if (N == "length" && O.numOperands() == 1) { // dot(x, x') / |x|
       return DX(0) ? B.div(B.dot(X(0), DX(0)), Y) : nullptr;
+    }
+    if (N == "distance" && O.numOperands() == 2) { // dot(a - b, a' - b') / |a - b|
+      if (!DX(0) && !DX(1))
+        return nullptr;
+      Value *Diff = castTo(B, B.sub(X(0), X(1)));
+      Value *DDiff = castTo(B, add(B, fit(B, DX(0), X(0)->type()), neg(B, DX(1))));
+      return B.div(B.dot(Diff, DDiff), Y);
     }
     if (N == "normalize" && O.numOperands() == 1 && DX(0)) { // (x' - y dot(y, x'))/|x|
       Value *Len = callF(B, "length.fv", {castTo(B, X(0))});

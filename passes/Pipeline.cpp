@@ -4,10 +4,14 @@
 // uniform/varying analysis next, since branch simplification and folding are
 // stated for uniform conditions; then the cleanup trio, repeated once because
 // folding exposes dead branches and dead branches expose equal expressions.
+// Under -deriv=ad the lowering leaves the derivatives as calls, so the point
+// pipeline appends the derivative passes that the range pipelines always run.
 //
 //===----------------------------------------------------------------------===//
 
 #include "passes/Pipeline.h"
+
+#include "passes/DerivativeAnalysis.h"
 
 namespace slc {
 namespace passes {
@@ -24,14 +28,20 @@ bool parseArithMode(llvm::StringRef Name, ArithMode &Mode) {
   return true;
 }
 
-std::vector<std::string> pipelineFor(ArithMode Mode) {
+std::vector<std::string> pipelineFor(ArithMode Mode, bool AD) {
   std::vector<std::string> P = {"inline",           "uniformity", "constfold",
                                 "simplify-branches", "cse",        "dce",
                                 "constfold",        "simplify-branches", "dce",
                                 "uniformity"};
   switch (Mode) {
   case ArithMode::Point:
-    break; // points need nothing more: the C emitter evaluates ifs and loops as is
+    // Points need nothing more under dd (the lowering expanded the derivatives;
+    // the C emitter evaluates ifs and loops as is). Under ad the derivative
+    // builtins are still calls: the ad expansion adds the companions.
+    if (AD)
+      P.insert(P.end(), {"derivative-analysis", "derivative-expansion", "uniformity",
+                         "cse", "dce"});
+    break;
   case ArithMode::Interval:
   case ArithMode::Affine:
     // Range arithmetic: make derivatives explicit, then turn varying loops and
@@ -45,11 +55,19 @@ std::vector<std::string> pipelineFor(ArithMode Mode) {
   return P;
 }
 
-std::string pipelineString(ArithMode Mode) {
+std::vector<std::string> pipelineFor(ArithMode Mode) {
+  return pipelineFor(Mode, derivativeOptions().UseAD);
+}
+
+std::string pipelineString(ArithMode Mode, bool AD) {
   std::string S;
-  for (const std::string &Name : pipelineFor(Mode))
+  for (const std::string &Name : pipelineFor(Mode, AD))
     S += (S.empty() ? "" : ",") + Name;
   return S;
+}
+
+std::string pipelineString(ArithMode Mode) {
+  return pipelineString(Mode, derivativeOptions().UseAD);
 }
 
 } // namespace passes

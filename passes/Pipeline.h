@@ -24,10 +24,16 @@ enum class ArithMode { Point, Interval, Affine };
 bool parseArithMode(llvm::StringRef Name, ArithMode &Mode);
 
 /// The pass names to run for \p Mode, in order (the argument to
-/// PassManager::addPipeline when joined with commas).
+/// PassManager::addPipeline when joined with commas). \p AD: derivatives by the
+/// `ad` expansion (-deriv=ad); the point pipeline then runs derivative-analysis and
+/// derivative-expansion too (the lowering leaves the derivative builtins as calls
+/// under ad in every mode; under dd it expands them itself).
+std::vector<std::string> pipelineFor(ArithMode Mode, bool AD);
+/// pipelineFor(Mode, derivativeOptions().UseAD) (the -deriv= option).
 std::vector<std::string> pipelineFor(ArithMode Mode);
 
-/// pipelineFor(Mode) joined with commas.
+/// pipelineFor joined with commas.
+std::string pipelineString(ArithMode Mode, bool AD);
 std::string pipelineString(ArithMode Mode);
 
 } // namespace passes

@@ -125,6 +125,9 @@ SLC_SAMPLER_AFFINE_OPS(slrt_aa2, slrt_aa2, "aa2")
 SLC_SAMPLER_AFFINE_OPS(slrt_aa4, slrt_aa4, "aa4")
 SLC_SAMPLER_AFFINE_OPS(slrt_aa8, slrt_aa8, "aa8")
 SLC_SAMPLER_AFFINE_OPS(slrt_aaf, slrt_aaf, "aaf")
+SLC_SAMPLER_AFFINE_OPS(slrt_am2, slrt_am2, "am2")
+SLC_SAMPLER_AFFINE_OPS(slrt_am4, slrt_am4, "am4")
+SLC_SAMPLER_AFFINE_OPS(slrt_am8, slrt_am8, "am8")
 #undef SLC_SAMPLER_AFFINE_OPS
 
 /// The affine policy: e_u is symbol (slot) 0, e_v symbol 1.
@@ -147,6 +150,9 @@ using AffineArith2 = AffineArith<slrt_aa2>;
 using AffineArith4 = AffineArith<slrt_aa4>;
 using AffineArith8 = AffineArith<slrt_aa8>;
 using AffineArithFull = AffineArith<slrt_aaf>;
+using MixedArith2 = AffineArith<slrt_am2>;
+using MixedArith4 = AffineArith<slrt_am4>;
+using MixedArith8 = AffineArith<slrt_am8>;
 
 inline ConstRange ConstRange::radians(double Degrees) {
   // pi in [PI_LO, PI_HI]; each product and quotient is rounded once, so one ulp

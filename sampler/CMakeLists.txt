@@ -5,6 +5,7 @@
 find_package(Threads REQUIRED)
 add_library(slcSampler STATIC
   CompiledShader.cpp
+  RangeLight.cpp
   RangeShader.cpp
   Output.cpp
   Sampler.cpp

@@ -7,7 +7,9 @@
 
 #include "sampler/CompiledShader.h"
 
+#include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace slc::sampler {
 
@@ -57,6 +59,25 @@ slrt_point_globals PointCompiledShader::globalsAt(double U, double V, double Du,
   return R;
 }
 
+/// -deriv=ad (descriptor deriv_mode 1): the partial derivatives of the globals
+/// from one derivative part \p D of evaluateDerivatives. I = P - E and Ps = P share
+/// P's derivative; E, Cs, Os, du, dv, alpha and ncomps are constant over the
+/// surface (derivative 0); the outputs and the light globals are not inputs.
+static slrt_point_globals derivativeGlobals(const SurfaceGlobals<PointArith> &D) {
+  slrt_point_globals R;
+  std::memset(&R, 0, sizeof(R));
+  R.P = R.I = R.Ps = v3(D.P);
+  R.N = v3(D.N);
+  R.Ng = v3(D.Ng);
+  R.s = D.S;
+  R.t = D.T;
+  R.u = D.U;
+  R.v = D.V;
+  R.dPdu = v3(D.dPdu);
+  R.dPdv = v3(D.dPdv);
+  return R;
+}
+
 std::array<double, 3> PointCompiledShader::shadePoint(double U, double V, double Du,
                                                       double Dv) const {
   return shadeOutputs(U, V, Du, Dv).Ci;
@@ -69,7 +90,15 @@ PointOutputs PointCompiledShader::shadeOutputs(double U, double V, double Du,
   std::memset(&St, 0, sizeof(St));
   St.g = globalsAt(U, V, Du, Dv);
   slrt_point_globals AtDu, AtDv;
-  if (D.needs_derivs) {
+  if (D.needs_derivs && D.deriv_mode == 1) {
+    // -deriv=ad: the partial derivatives of the globals at the point.
+    SurfaceDerivatives<PointArith> SD =
+        evaluateDerivatives<PointArith>(Sc.Surf, {U, V, 0, 0}, Du, Dv);
+    AtDu = derivativeGlobals(SD.DU);
+    AtDv = derivativeGlobals(SD.DV);
+    St.at_du = &AtDu;
+    St.at_dv = &AtDv;
+  } else if (D.needs_derivs) {
     // RenderMan's divided differences: the globals one du and one dv away.
     AtDu = globalsAt(U + Du, V, Du, Dv);
     AtDv = globalsAt(U, V + Dv, Du, Dv);
@@ -109,8 +138,15 @@ bool PointCompiledLight::shadePoint(const slrt_vec3 &Ps, slrt_light_sample &Out)
   St.num_spaces = int(AbiSpaces.size());
   St.near_clip = 0.1;
   St.far_clip = 1000.0;
-  D.eval(&St, privateCopy(Params));
   bool Directional = (D.globals_written >> SLRT_G_L) & 1u;
+  // illuminate / solar write L only when they admit the point: a NaN left in L
+  // means no statement did, and the light does not reach the point.
+  double NaN = std::numeric_limits<double>::quiet_NaN();
+  if (Directional)
+    St.g.L = {NaN, NaN, NaN};
+  D.eval(&St, privateCopy(Params));
+  if (Directional && std::isnan(St.g.L.x))
+    return false;
   Out.isAmbient = !Directional;
   // Inside the light shader L points from the light to the surface.
   Out.L = {-St.g.L.x, -St.g.L.y, -St.g.L.z};

@@ -11,7 +11,9 @@
 // A compiled light shader becomes a LightShader (Scene.h): its entry point is
 // called with Ps = the surface point; L is negated into the surface's convention
 // (surface to light); a light shader that does not write L (no illuminate or
-// solar) is an ambient light. Camera-space clipping depths for depth(): near 0.1,
+// solar) is an ambient light. A light whose illuminate / solar does not admit the
+// point (outside the cone: L left unwritten) does not reach it and is skipped, as
+// in RenderMan (illuminance never visits it). Camera-space clipping depths for depth(): near 0.1,
 // far 1000.
 //
 // The IA and AA counterpart is RangeCompiledShader (sampler/RangeShader.h).

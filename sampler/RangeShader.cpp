@@ -22,9 +22,9 @@ ColourRange RangeAreaShader::shadeCell(const Cell &C, double Du, double Dv,
 
 std::string rangeSupportError(const Scene &Sc) {
   for (const LightSpec &L : Sc.Lights)
-    if (L.LightKind == LightSpec::Kind::Shader)
-      return "compiled light shaders (--light shader:...) work in point mode only: "
-             "the ABI has no range light state yet";
+    if (L.LightKind == LightSpec::Kind::Shader && !L.Range)
+      return "compiled light shader '" + (L.Shader ? L.Shader->name() : std::string()) +
+             "' has no IA or AA build (sampler/RangeLight.h)";
   return "";
 }
 
@@ -37,7 +37,7 @@ makeRangeShader(const ShaderModule &Module, const ParamBlock &Params, const Scen
   const slrt_shader_desc &D = Module.desc();
   if (D.mode != SLRT_MODE_IA && D.mode != SLRT_MODE_AA)
     return error(std::string("'") + D.name + "' is not an IA or AA shader");
-  std::string Why = rangeSupportError(Sc);
+  std::string Why = rangeLightError(Sc, RangeLight::arithNameOf(D));
   if (!Why.empty())
     return error(Why);
   if (!D.eval_range)
@@ -45,6 +45,20 @@ makeRangeShader(const ShaderModule &Module, const ParamBlock &Params, const Scen
   RangeEvalFn E = D.eval_range;
   if (D.mode == SLRT_MODE_IA)
     return std::make_unique<RangeCompiledShader<IntervalArith>>(Module, Params, Sc, E);
+  if (D.aa_mixed) {
+    switch (D.aa_symbols) {
+    case 2:
+      return std::make_unique<RangeCompiledShader<MixedArith2>>(Module, Params, Sc, E);
+    case 4:
+      return std::make_unique<RangeCompiledShader<MixedArith4>>(Module, Params, Sc, E);
+    case 8:
+      return std::make_unique<RangeCompiledShader<MixedArith8>>(Module, Params, Sc, E);
+    default:
+      return error(std::string("'") + D.name +
+                   "' asks for an unknown mixed affine type (aa_symbols = " +
+                   std::to_string(D.aa_symbols) + ")");
+    }
+  }
   switch (D.aa_symbols) {
   case 2:
     return std::make_unique<RangeCompiledShader<AffineArith2>>(Module, Params, Sc, E);

@@ -9,24 +9,29 @@
 //     P, N, Ng, dPdu, dPdv, s, t, u, v over the cell (u = u0 + hu e_u, v = v0 +
 //     hv e_v), du, dv as doubles, I = P - E, Cs, Os, Ps = P;
 //   - when the descriptor's needs_derivs is set, the shifted streams at (u + du, v)
-//     and (u, v + dv) with the same noise symbols (evaluateStreams);
+//     and (u, v + dv) with the same noise symbols (evaluateStreams), or, when its
+//     deriv_mode is 1 (-deriv=ad), the partial derivatives d/du, d/dv of the
+//     globals over the cell in A (evaluateDerivatives: forward mode, DualArith);
 //   - the built-in lights in the same arithmetic (evaluateBuiltinLight);
 //   - calls eval_range on a private copy of the parameter block and returns the
 //     hull of Ci per channel; loop_cap_hits go into SampleContext::LoopCapHits.
-// Compiled light shaders are point-mode only (the ABI has no range light state
-// yet); a scene with one is refused by rangeSupportError.
+// Compiled light shaders are evaluated in the same arithmetic per cell, with
+// Ps = the surface's P (sampler/RangeLight.h); a scene whose compiled lights have
+// no build in that arithmetic is refused by rangeSupportError.
 //
 //===----------------------------------------------------------------------===//
 
 #ifndef SLC_SAMPLER_RANGESHADER_H
 #define SLC_SAMPLER_RANGESHADER_H
 
+#include "sampler/RangeLight.h"
 #include "sampler/Sampler.h"
 #include "sampler/Scene.h"
 #include "sampler/ShaderLoader.h"
 
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace slc::sampler {
@@ -45,6 +50,9 @@ SLC_SAMPLER_RANGE_TYPES(AffineArith2, aa2, slrt_aa2_3)
 SLC_SAMPLER_RANGE_TYPES(AffineArith4, aa4, slrt_aa4_3)
 SLC_SAMPLER_RANGE_TYPES(AffineArith8, aa8, slrt_aa8_3)
 SLC_SAMPLER_RANGE_TYPES(AffineArithFull, aaf, slrt_aaf_3)
+SLC_SAMPLER_RANGE_TYPES(MixedArith2, am2, slrt_am2_3)
+SLC_SAMPLER_RANGE_TYPES(MixedArith4, am4, slrt_am4_3)
+SLC_SAMPLER_RANGE_TYPES(MixedArith8, am8, slrt_am8_3)
 #undef SLC_SAMPLER_RANGE_TYPES
 
 /// The range entry point of slrt_shader_desc.
@@ -97,43 +105,43 @@ public:
     const slrt_shader_desc &D = Module.desc();
     A::beginSample();
     bool Derivs = D.needs_derivs != 0;
-    SurfaceStreams<A> S = evaluateStreams<A>(Sc.Surf, C, Du, Dv, {Derivs, Derivs});
+    bool AD = Derivs && D.deriv_mode == 1; // -deriv=ad: derivatives, not streams
+    SurfaceStreams<A> S;
+    std::optional<SurfaceDerivatives<A>> SD;
+    if (AD) {
+      SD = evaluateDerivatives<A>(Sc.Surf, C, Du, Dv);
+      S.Main = SD->Main;
+    } else {
+      S = evaluateStreams<A>(Sc.Surf, C, Du, Dv, {Derivs, Derivs});
+    }
     typename Types::State St;
     std::memset(&St, 0, sizeof(St));
     St.g = globals(S.Main);
     typename Types::Globals AtDu, AtDv;
-    if (Derivs) {
+    if (AD) {
+      AtDu = derivativeGlobals(SD->DU);
+      AtDv = derivativeGlobals(SD->DV);
+      St.at_du = &AtDu;
+      St.at_dv = &AtDv;
+    } else if (Derivs) {
       AtDu = globals(*S.AtUPlusDu);
       AtDv = globals(*S.AtVPlusDv);
       St.at_du = &AtDu;
       St.at_dv = &AtDv;
     }
-    std::vector<typename Types::Light> Lights;
+    // Built-in and compiled lights; lights of undecided admission make several
+    // evaluations whose ranges are joined (sampler/RangeLight.h).
+    CellLights<Types> Lights;
     if (D.uses_lighting)
-      for (const LightSpec &L : Sc.Lights) {
-        LightSampleT<A> LS = evaluateBuiltinLight<A>(L, S.Main.P);
-        typename Types::Light Out;
-        std::memset(&Out, 0, sizeof(Out));
-        Out.L = triple(LS.L);
-        Out.Cl = triple(LS.Cl);
-        Out.isAmbient = LS.IsAmbient;
-        Out.category = nullptr;
-        Lights.push_back(Out);
-      }
-    St.lights = Lights.data();
-    St.num_lights = int(Lights.size());
+      Lights = gatherCellLights<A, Types>(Sc, S.Main.P, AbiSpaces);
     St.spaces = AbiSpaces.data();
     St.num_spaces = int(AbiSpaces.size());
     St.near_clip = 0.1;
     St.far_clip = 1000.0;
-    thread_local std::vector<std::max_align_t> Block;
-    Block.resize(Params.size() / sizeof(std::max_align_t) + 1);
-    std::memcpy(Block.data(), Params.data(), Params.size());
-    Eval(&St, Block.data());
-    Ctx.LoopCapHits += St.loop_cap_hits;
-    RangeOutputs R;
-    R.Ci = ranges(St.g.Ci);
-    R.Oi = ranges(St.g.Oi);
+    unsigned long CapHits = 0;
+    RangeOutputs R = evalOverLights<A, Types, RangeOutputs>(St, Lights, Eval, Params,
+                                                            CapHits);
+    Ctx.LoopCapHits += CapHits;
     return R;
   }
 
@@ -175,6 +183,27 @@ private:
     R.Ps = R.P;
     R.alpha = A::constant(1.0);
     R.ncomps = 3.0;
+    return R;
+  }
+
+  /// -deriv=ad: the partial derivatives of the globals over the cell (one part of
+  /// evaluateDerivatives); as the point build's (CompiledShader.cpp): I and Ps
+  /// share P's, the constants and the outputs are 0.
+  static typename Types::Globals derivativeGlobals(const SurfaceGlobals<A> &G) {
+    typename Types::Globals R;
+    std::memset(&R, 0, sizeof(R));
+    Triple Zero = triple(Vec3T<A>::constant(0, 0, 0));
+    R.P = R.I = R.Ps = triple(G.P);
+    R.N = triple(G.N);
+    R.Ng = triple(G.Ng);
+    R.s = G.S;
+    R.t = G.T;
+    R.u = G.U;
+    R.v = G.V;
+    R.dPdu = triple(G.dPdu);
+    R.dPdv = triple(G.dPdv);
+    R.E = R.Cs = R.Os = R.Ci = R.Oi = R.L = R.Cl = R.Ol = Zero;
+    R.alpha = A::constant(0.0);
     return R;
   }
 

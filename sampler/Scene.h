@@ -17,8 +17,9 @@
 //   point    L = from - P (surface to light), Cl = intensity * colour / (L . L)
 //   distant  L = from - to (the reverse of the travel direction), Cl = intensity * colour
 //   ambient  no direction, Cl = intensity * colour (counted by ambient() only)
-// A light may instead be a compiled light shader (LightShader below), evaluated
-// by the shader module itself (point mode for now).
+// A light may instead be a compiled light shader, evaluated by the shader module
+// itself: in point mode its point build (LightShader below, CompiledShader.h), in
+// IA and AA runs its build in the surface's arithmetic (RangeLight.h).
 //
 // Defaults (resembling the paper's figures: a lit sphere seen from the side, the
 // front-facing half in the right half of the texture): the unit sphere, the eye at
@@ -46,6 +47,8 @@
 
 namespace slc::sampler {
 
+class RangeLight; // sampler/RangeLight.h
+
 /// A light implemented by a compiled light shader (ShaderLoader provides one).
 class LightShader {
 public:
@@ -66,7 +69,11 @@ struct LightSpec {
   glm::dvec3 Colour{1.0, 1.0, 1.0};
   glm::dvec3 From{0.0, 0.0, 0.0};            ///< point: position; distant: from
   glm::dvec3 To{0.0, 0.0, 1.0};              ///< distant only
-  std::shared_ptr<const LightShader> Shader; ///< Kind::Shader only
+  /// Kind::Shader: the point-mode build (point runs; a range run may lack it).
+  std::shared_ptr<const LightShader> Shader;
+  /// Kind::Shader: the build in the range surface's arithmetic (IA / AA runs;
+  /// sampler/RangeLight.h), null in point runs.
+  std::shared_ptr<const RangeLight> Range;
 };
 
 /// Parses a built-in light from the command line:

@@ -188,6 +188,14 @@ llvm::Expected<std::string> compileWithSlc(const std::string &SlPath,
     return makeError("cannot run the slc compiler '" + Slc + "'");
   std::string Out = tempPath("slsample", "c");
   std::vector<std::string> Args{"--mode=" + Opts.Mode};
+  if (!Opts.AAPolicy.empty())
+    Args.push_back("--aa-policy=" + Opts.AAPolicy);
+  if (Opts.AASymbols)
+    Args.push_back("--aa-symbols=" + std::to_string(Opts.AASymbols));
+  if (!Opts.AASlots.empty())
+    Args.push_back("--aa-slots=" + Opts.AASlots);
+  if (!Opts.Deriv.empty())
+    Args.push_back("--deriv=" + Opts.Deriv);
   Args.insert(Args.end(), Opts.SlcArgs.begin(), Opts.SlcArgs.end());
   Args.insert(Args.end(), {SlPath, "-o", Out});
   auto RC = run(Slc, Args, std::nullopt); // diagnostics pass through to stderr

@@ -48,6 +48,17 @@ namespace slc::sampler {
 struct LoaderOptions {
   /// "point", "ia" or "aa": passed to slc and checked against the descriptor.
   std::string Mode = "point";
+  /// AA: "mixed", "bounded" or "full" (slc --aa-policy), and the slot count K
+  /// (--aa-symbols); empty / 0: slc's defaults.
+  std::string AAPolicy;
+  int AASymbols = 0;
+  /// AA bounded: "fanout" or "none" (slc --aa-slots); empty: slc's default. Light
+  /// shaders for range surfaces use "none" (sampler/RangeLight.h).
+  std::string AASlots;
+  /// Derivatives: "dd" (divided differences) or "ad" (slc --deriv=ad: forward
+  /// mode; the built descriptor's deriv_mode says which); empty: the process's
+  /// -deriv option (passes/DerivativeAnalysis.h, default dd).
+  std::string Deriv;
   /// Compile .sl files with this slc binary (a subprocess) instead of in-process.
   std::string SlcPath;
   /// Extra arguments for a subprocess slc.

@@ -6,6 +6,9 @@
 
 #include "sampler/Soundness.h"
 
+#include "sampler/RangeLight.h"
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -114,6 +117,71 @@ SoundnessResult checkSoundness(const RangeAreaShader &Range, const PointOutputsF
   if (Bounded) {
     Res.MeanCiWidth = SumCi / double(Bounded);
     Res.MeanOiWidth = SumOi / double(Bounded);
+  }
+  return Res;
+}
+
+llvm::Expected<SoundnessResult>
+checkLitSoundness(const std::string &SurfacePath, const std::string &Mode, Scene Sc,
+                  const std::vector<CompiledLightFile> &Lights, const LoaderOptions &Base,
+                  const SoundnessOptions &Opts) {
+  LoaderOptions PO = Base, RO = Base;
+  PO.Mode = "point";
+  RO.Mode = Mode;
+  auto PointM = ShaderModule::load(SurfacePath, PO);
+  if (!PointM)
+    return PointM.takeError();
+  auto RangeM = ShaderModule::load(SurfacePath, RO);
+  if (!RangeM)
+    return RangeM.takeError();
+  for (const CompiledLightFile &F : Lights) {
+    auto L = loadCompiledLight(F.Path, F.Assignments, Base, Sc, &(*RangeM)->desc(),
+                               /*AlsoPoint=*/true);
+    if (!L)
+      return L.takeError();
+    Sc.Lights.push_back(std::move(*L));
+  }
+  ParamBlock PP = (*PointM)->defaultParams(), RP = (*RangeM)->defaultParams();
+  PointCompiledShader Point(**PointM, PP, Sc);
+  auto Range = makeRangeShader(**RangeM, RP, Sc);
+  if (!Range)
+    return Range.takeError();
+  return checkSoundness(
+      **Range,
+      [&](double U, double V, double Du, double Dv) {
+        return Point.shadeOutputs(U, V, Du, Dv);
+      },
+      Opts);
+}
+
+BakeConsistency checkBakeConsistency(const SampleResult &Range, const SampleResult &MC) {
+  BakeConsistency Res;
+  size_t N = std::min(Range.Pixels.size(), MC.Pixels.size());
+  for (size_t I = 0; I < N; ++I) {
+    const ColourRange &R = Range.Pixels[I], &M = MC.Pixels[I];
+    ++Res.Pixels;
+    bool Unbounded = false;
+    for (int C = 0; C < 3; ++C) {
+      Unbounded |= std::isinf(R.Lo[C]) || std::isinf(R.Hi[C]);
+      ++Res.Values;
+      if (std::isnan(M.Lo[C]) || std::isnan(M.Hi[C])) {
+        ++Res.NaNValues;
+        continue;
+      }
+      if (M.Lo[C] >= R.Lo[C] && M.Hi[C] <= R.Hi[C])
+        continue;
+      ++Res.Violations;
+      if (Res.Examples.size() < 8) {
+        char Buf[256];
+        std::snprintf(Buf, sizeof Buf,
+                      "pixel (%zu, %zu) channel %d: Monte Carlo [%.17g, %.17g] not in "
+                      "[%.17g, %.17g]",
+                      I % Range.Width, I / Range.Width, C, M.Lo[C], M.Hi[C], R.Lo[C],
+                      R.Hi[C]);
+        Res.Examples.push_back(Buf);
+      }
+    }
+    Res.UnboundedPixels += Unbounded;
   }
   return Res;
 }

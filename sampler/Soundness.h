@@ -24,6 +24,12 @@
 // A point value that is NaN (the real value is undefined there, e.g. normalize of
 // a zero vector) is counted separately and is not a violation.
 //
+// checkLitSoundness runs the same check for a surface lit by compiled light
+// shaders (their point builds for the point surface, their builds in the range
+// surface's arithmetic for the range one, sampler/RangeLight.h).
+// checkBakeConsistency compares a range bake with a Monte Carlo bake of the same
+// grid: every pixel's Monte Carlo min and max must lie inside its range bounds.
+//
 //===----------------------------------------------------------------------===//
 
 #ifndef SLC_SAMPLER_SOUNDNESS_H
@@ -69,6 +75,45 @@ using PointOutputsFn = std::function<PointOutputs(double U, double V, double Du,
 /// Runs the check described at the top of this file.
 SoundnessResult checkSoundness(const RangeAreaShader &Range, const PointOutputsFn &Point,
                                const SoundnessOptions &Opts);
+
+// ---- lit by compiled light shaders ----------------------------------------------
+
+/// A compiled light shader for checkLitSoundness: its file and "name=value"
+/// parameter assignments.
+struct CompiledLightFile {
+  std::string Path;
+  std::vector<std::string> Assignments;
+};
+
+/// The end-to-end check with compiled lights: builds the surface shader
+/// \p SurfacePath in point mode and in \p Mode ("ia" or "aa", with \p Base's AA
+/// options), each light of \p Lights in point mode and in the range build's
+/// arithmetic (loadCompiledLight, sampler/RangeLight.h), appends the lights to
+/// \p Sc's own, and runs checkSoundness: the point surface lit by the point lights
+/// against the range surface lit by the range lights. An error when a build fails.
+llvm::Expected<SoundnessResult>
+checkLitSoundness(const std::string &SurfacePath, const std::string &Mode, Scene Sc,
+                  const std::vector<CompiledLightFile> &Lights, const LoaderOptions &Base,
+                  const SoundnessOptions &Opts);
+
+// ---- baked textures against Monte Carlo point sampling -------------------------
+
+/// The outcome of comparing a range bake with a Monte Carlo bake of the same grid.
+struct BakeConsistency {
+  uint64_t Pixels = 0, Values = 0, Violations = 0;
+  /// Channels where the Monte Carlo min or max is NaN (not violations).
+  uint64_t NaNValues = 0;
+  /// Pixels whose range has an infinite bound.
+  uint64_t UnboundedPixels = 0;
+  /// The first few violations (pixel, channel, Monte Carlo min/max, range).
+  std::vector<std::string> Examples;
+};
+
+/// Checks that in every pixel and channel the Monte Carlo min and max of \p MC
+/// (point samples, MonteCarloShader) lie inside the bounds of \p Range (a range
+/// shader's bake of the same grid). No tolerance. \p Range and \p MC must have the
+/// same size.
+BakeConsistency checkBakeConsistency(const SampleResult &Range, const SampleResult &MC);
 
 } // namespace slc::sampler
 

@@ -13,7 +13,9 @@
 // the next cell: RenderMan's divided differences Du(f) = (f(u+du) - f(u)) / du
 // use the *shifted streams* evaluated at (u + du, v) and (u, v + dv), which
 // evaluateStreams computes with the same noise symbols, so that AA keeps the
-// correlation between a value and its shifted copy.
+// correlation between a value and its shifted copy. Shaders compiled with
+// -deriv=ad read the partial derivatives of the globals instead
+// (evaluateDerivatives, forward mode over the same formulas: DualArith).
 //
 // Parameterisations (theta = u thetamax, angles in degrees as in the RI):
 //   sphere   radius r, zmin, zmax, thetamax: phi = phimin + v (phimax - phimin),
@@ -97,6 +99,79 @@ template <class A> struct SurfaceStreams {
 /// \p Du and \p Dv are the globals du, dv (normally 2 HU, 2 HV).
 template <class A>
 SurfaceGlobals<A> evaluateSurface(const Surface &S, const Cell &C, double Du, double Dv);
+
+/// Forward-mode derivatives over policy A: a value with its partial derivatives
+/// d/du and d/dv, each a value of A; every operation applies the chain rule in A
+/// (the product rule for mul, cos x' for sin, -sin x' for cos, x' / (2 sqrt x) for
+/// sqrt, -x' / x^2 for recip; constants have derivative 0, input slot 0 is u with
+/// du/du = 1, slot 1 is v). Over a cell in IA or AA each derivative is an
+/// enclosure of the true derivative over the cell (the same formulas evaluated in
+/// A on the same inputs); in point mode it is the derivative at the point, up to
+/// the rounding of the doubles. DualArith<A> is itself an arithmetic policy, so the
+/// surface formulas are differentiated without being written again.
+template <class A> struct DualArith {
+  using B = typename A::Real;
+  struct Real {
+    B V, Du, Dv;
+  };
+  static constexpr const char *Name = A::Name;
+  static Real constant(double C) {
+    return {A::constant(C), A::constant(0.0), A::constant(0.0)};
+  }
+  static Real input(double C, double H, int Slot) {
+    return {A::input(C, H, Slot), A::constant(Slot == 0 ? 1.0 : 0.0),
+            A::constant(Slot == 1 ? 1.0 : 0.0)};
+  }
+  static Real add(const Real &X, const Real &Y) {
+    return {A::add(X.V, Y.V), A::add(X.Du, Y.Du), A::add(X.Dv, Y.Dv)};
+  }
+  static Real sub(const Real &X, const Real &Y) {
+    return {A::sub(X.V, Y.V), A::sub(X.Du, Y.Du), A::sub(X.Dv, Y.Dv)};
+  }
+  static Real mul(const Real &X, const Real &Y) {
+    return {A::mul(X.V, Y.V), A::add(A::mul(X.Du, Y.V), A::mul(X.V, Y.Du)),
+            A::add(A::mul(X.Dv, Y.V), A::mul(X.V, Y.Dv))};
+  }
+  static Real neg(const Real &X) { return {A::neg(X.V), A::neg(X.Du), A::neg(X.Dv)}; }
+  static Real scale(const Real &X, double K) {
+    return {A::scale(X.V, K), A::scale(X.Du, K), A::scale(X.Dv, K)};
+  }
+  static Real addc(const Real &X, double K) { return {A::addc(X.V, K), X.Du, X.Dv}; }
+  static Real sin(const Real &X) { // (sin x)' = cos x x'
+    B C = A::cos(X.V);
+    return {A::sin(X.V), A::mul(C, X.Du), A::mul(C, X.Dv)};
+  }
+  static Real cos(const Real &X) { // (cos x)' = -sin x x'
+    B S = A::neg(A::sin(X.V));
+    return {A::cos(X.V), A::mul(S, X.Du), A::mul(S, X.Dv)};
+  }
+  static Real sqrt(const Real &X) { // (sqrt x)' = x' / (2 sqrt x)
+    B Y = A::sqrt(X.V);
+    B H = A::recip(A::scale(Y, 2.0));
+    return {Y, A::mul(X.Du, H), A::mul(X.Dv, H)};
+  }
+  static Real recip(const Real &X) { // (1/x)' = -x' / x^2
+    B R = A::recip(X.V);
+    B M = A::neg(A::mul(R, R));
+    return {R, A::mul(X.Du, M), A::mul(X.Dv, M)};
+  }
+  static Real scaleRange(const Real &X, const ConstRange &K) {
+    return {A::scaleRange(X.V, K), A::scaleRange(X.Du, K), A::scaleRange(X.Dv, K)};
+  }
+  static slrt_interval range(const Real &X) { return A::range(X.V); }
+  static void beginSample() { A::beginSample(); }
+};
+
+/// The globals over a cell and their partial derivatives d/du, d/dv, all in A
+/// (du and dv are constants: their derivatives are 0).
+template <class A> struct SurfaceDerivatives {
+  SurfaceGlobals<A> Main, DU, DV;
+};
+
+/// evaluateSurface<DualArith<A>> split into the values and the two derivatives.
+template <class A>
+SurfaceDerivatives<A> evaluateDerivatives(const Surface &S, const Cell &C, double Du,
+                                          double Dv);
 
 /// The main stream and the shifted streams \p Needs asks for; the shifted cells are
 /// (U0 + Du, V0) and (U0, V0 + Dv) with the same noise symbols e_u, e_v.

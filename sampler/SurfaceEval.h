@@ -168,6 +168,39 @@ SurfaceStreams<A> evaluateStreams(const Surface &S, const Cell &C, double Du, do
   return R;
 }
 
+namespace detail {
+template <class A>
+Vec3T<A> part(const Vec3T<DualArith<A>> &W, typename A::Real DualArith<A>::Real::*F) {
+  return {W.X.*F, W.Y.*F, W.Z.*F};
+}
+template <class A>
+SurfaceGlobals<A> part(const SurfaceGlobals<DualArith<A>> &G,
+                       typename A::Real DualArith<A>::Real::*F, bool Value) {
+  SurfaceGlobals<A> R;
+  R.P = part<A>(G.P, F);
+  R.N = part<A>(G.N, F);
+  R.Ng = part<A>(G.Ng, F);
+  R.dPdu = part<A>(G.dPdu, F);
+  R.dPdv = part<A>(G.dPdv, F);
+  R.S = G.S.*F;
+  R.T = G.T.*F;
+  R.U = G.U.*F;
+  R.V = G.V.*F;
+  R.Du = Value ? G.Du : 0.0;
+  R.Dv = Value ? G.Dv : 0.0;
+  return R;
+}
+} // namespace detail
+
+template <class A>
+SurfaceDerivatives<A> evaluateDerivatives(const Surface &S, const Cell &C, double Du,
+                                          double Dv) {
+  using Real = typename DualArith<A>::Real;
+  SurfaceGlobals<DualArith<A>> G = evaluateSurface<DualArith<A>>(S, C, Du, Dv);
+  return {detail::part<A>(G, &Real::V, true), detail::part<A>(G, &Real::Du, false),
+          detail::part<A>(G, &Real::Dv, false)};
+}
+
 } // namespace slc::sampler
 
 #endif // SLC_SAMPLER_SURFACEEVAL_H

@@ -11,14 +11,15 @@
 # Writes out/bench/table1.txt, out/bench/shares.txt (share of pixels under 5 % / 1 %
 # per shader and mode beside the paper's) and the per-run JSON next to them. A range mode slc
 # cannot compile yet is reported as "unsupported".
-# Usage: bench/sampler/table1.sh [--res N]   (SLC_BUILD_DIR: binaries, default build)
+# Usage: bench/sampler/table1.sh [--res N]   (SLC_BUILD_DIR: binaries, default build;
+# SLC_BENCH_OUT: output directory, default out/bench)
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 build=${SLC_BUILD_DIR:-build}
 slsample=$build/bin/slsample
 res=512
 [ "${1:-}" = "--res" ] && res=$2
-out=out/bench
+out=${SLC_BENCH_OUT:-out/bench}
 mkdir -p "$out"
 export SLC_CACHE_DIR=${SLC_CACHE_DIR:-$PWD/out/cache}
 rows=$out/runs.tsv

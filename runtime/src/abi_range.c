@@ -5,7 +5,8 @@
  * texture() and environment() (slrt/abi.h, docs/codegen.md).
  *
  * One body (SLRT_RANGE_ABI_DEFINE) is instantiated per range type: intervals and
- * the affine types slrt_aa2, slrt_aa4, slrt_aa8, slrt_aaf. It only calls the
+ * the affine types slrt_aa2, slrt_aa4, slrt_aa8, slrt_aaf and the mixed slrt_am2,
+ * slrt_am4, slrt_am8. It only calls the
  * type's own arithmetic (PFX##add, P3##dot, ...), so every result is as rigorous
  * as that arithmetic. A condition over an area becomes a weight (1 surely true, 0
  * surely false, else undecided) and a light whose admission is undecided enters
@@ -219,6 +220,9 @@ SLRT_RANGE_ABI_DEFINE(slrt_aa2, slrt_aa2_3, slrt_aa2_, slrt_aa2_3_)
 SLRT_RANGE_ABI_DEFINE(slrt_aa4, slrt_aa4_3, slrt_aa4_, slrt_aa4_3_)
 SLRT_RANGE_ABI_DEFINE(slrt_aa8, slrt_aa8_3, slrt_aa8_, slrt_aa8_3_)
 SLRT_RANGE_ABI_DEFINE(slrt_aaf, slrt_aaf_3, slrt_aaf_, slrt_aaf_3_)
+SLRT_RANGE_ABI_DEFINE(slrt_am2, slrt_am2_3, slrt_am2_, slrt_am2_3_)
+SLRT_RANGE_ABI_DEFINE(slrt_am4, slrt_am4_3, slrt_am4_, slrt_am4_3_)
+SLRT_RANGE_ABI_DEFINE(slrt_am8, slrt_am8_3, slrt_am8_, slrt_am8_3_)
 
 /* ---- spline over ranges ------------------------------------------------------
  * On one segment the spline is the cubic c0 t^3 + c1 t^2 + c2 t + c3 in the local
@@ -354,8 +358,14 @@ SLRT_RANGE_SPLINE_DEFINE(slrt_aa2, slrt_aa2_)
 SLRT_RANGE_SPLINE_DEFINE(slrt_aa4, slrt_aa4_)
 SLRT_RANGE_SPLINE_DEFINE(slrt_aa8, slrt_aa8_)
 SLRT_RANGE_SPLINE_DEFINE(slrt_aaf, slrt_aaf_)
+SLRT_RANGE_SPLINE_DEFINE(slrt_am2, slrt_am2_)
+SLRT_RANGE_SPLINE_DEFINE(slrt_am4, slrt_am4_)
+SLRT_RANGE_SPLINE_DEFINE(slrt_am8, slrt_am8_)
 SLRT_RANGE_SPLINE3_DEFINE(slrt_interval, slrt_interval3, slrt_ia_, slrt_ia3_)
 SLRT_RANGE_SPLINE3_DEFINE(slrt_aa2, slrt_aa2_3, slrt_aa2_, slrt_aa2_3_)
 SLRT_RANGE_SPLINE3_DEFINE(slrt_aa4, slrt_aa4_3, slrt_aa4_, slrt_aa4_3_)
 SLRT_RANGE_SPLINE3_DEFINE(slrt_aa8, slrt_aa8_3, slrt_aa8_, slrt_aa8_3_)
 SLRT_RANGE_SPLINE3_DEFINE(slrt_aaf, slrt_aaf_3, slrt_aaf_, slrt_aaf_3_)
+SLRT_RANGE_SPLINE3_DEFINE(slrt_am2, slrt_am2_3, slrt_am2_, slrt_am2_3_)
+SLRT_RANGE_SPLINE3_DEFINE(slrt_am4, slrt_am4_3, slrt_am4_, slrt_am4_3_)
+SLRT_RANGE_SPLINE3_DEFINE(slrt_am8, slrt_am8_3, slrt_am8_, slrt_am8_3_)

@@ -1,7 +1,10 @@
 //===- tools/slc/slc.cpp - the slc command line ------------------------------===//
 //
 // Command-line parsing for slc with llvm::cl; all the work is slc::runDriver
-// (frontend/Driver.h). Options follow clang's spelling where one exists.
+// (frontend/Driver.h). Options follow clang's spelling where one exists. The
+// derivative and loop options live in the pass library (-deriv, -force-derivs,
+// -deriv-stats, -print-derivs, -loop-cap) and -stats in LLVM's; --help shows them
+// with slc's own.
 //
 //===----------------------------------------------------------------------===//
 
@@ -54,11 +57,12 @@ static cl::opt<std::string> Mode("mode",
                                  cl::cat(SlcCategory));
 static cl::opt<std::string>
     AAPolicy("aa-policy",
-             cl::desc("AA: bounded (K slots + error radius, default) or full (a fresh "
-                      "noise symbol per nonaffine op)"),
-             cl::value_desc("policy"), cl::init("bounded"), cl::cat(SlcCategory));
+             cl::desc("AA: mixed (bounded forms plus interval hulls, default), bounded "
+                      "(K slots + error radius) or full (a fresh noise symbol per "
+                      "nonaffine op)"),
+             cl::value_desc("policy"), cl::init("mixed"), cl::cat(SlcCategory));
 static cl::opt<int> AASymbols("aa-symbols",
-                              cl::desc("AA bounded: symbol slots K (2, 4 or 8; default 4)"),
+                              cl::desc("AA mixed and bounded: symbol slots K (2, 4 or 8; default 4)"),
                               cl::value_desc("K"), cl::init(4), cl::cat(SlcCategory));
 static cl::opt<std::string>
     AASlots("aa-slots",
@@ -92,8 +96,27 @@ static void printVersion(llvm::raw_ostream &OS) {
   OS << "slc " << SLC_VERSION_STRING << " (LLVM " << LLVM_VERSION_STRING << ")\n";
 }
 
+/// Options registered by the pass library (passes/) or by LLVM that belong in slc's
+/// --help: put into slc's category so HideUnrelatedOptions keeps them.
+static void showLibraryOptions() {
+  llvm::StringMap<cl::Option *> &Opts = cl::getRegisteredOptions();
+  for (const char *Name : {"deriv", "force-derivs", "deriv-stats", "print-derivs",
+                           "loop-cap", "stats"}) {
+    auto It = Opts.find(Name);
+    if (It == Opts.end())
+      continue;
+    It->second->addCategory(SlcCategory);
+    It->second->setHiddenFlag(cl::NotHidden);
+    if (llvm::StringRef(Name) == "stats") // slc's own statistics, not LLVM's
+      It->second->setDescription("Print IR statistics after lowering and after the "
+                                 "pipeline: ops, values (varying, carrying "
+                                 "derivatives), derivative reads");
+  }
+}
+
 int main(int Argc, char **Argv) {
   llvm::InitLLVM X(Argc, Argv);
+  showLibraryOptions();
   cl::HideUnrelatedOptions(SlcCategory);
   cl::SetVersionPrinter(printVersion);
   cl::ParseCommandLineOptions(Argc, Argv,

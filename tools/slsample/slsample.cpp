@@ -9,6 +9,7 @@
 
 #include "sampler/CompiledShader.h"
 #include "sampler/Output.h"
+#include "sampler/RangeLight.h"
 #include "sampler/RangeShader.h"
 
 #include "llvm/Support/CommandLine.h"
@@ -33,6 +34,13 @@ static cl::opt<std::string> OutPrefix("o",
                                       cl::cat(Cat));
 static cl::opt<std::string> Mode("mode", cl::desc("Arithmetic: point, ia or aa"),
                                  cl::init("point"), cl::cat(Cat));
+static cl::opt<std::string>
+    AAPolicy("aa-policy",
+             cl::desc("AA: mixed (default), bounded or full, as slc --aa-policy"),
+             cl::init(""), cl::cat(Cat));
+static cl::opt<int> AASymbols("aa-symbols",
+                              cl::desc("AA: symbol slots K (2, 4 or 8; slc's default 4)"),
+                              cl::init(0), cl::cat(Cat));
 static cl::opt<std::string> Res("res", cl::desc("Resolution WxH (or N for NxN)"),
                                 cl::init("256x256"), cl::cat(Cat));
 static cl::opt<bool> Adaptive("adaptive", cl::desc("Hierarchical subdivision"),
@@ -94,6 +102,8 @@ static bool parseResolution(llvm::StringRef S, unsigned &W, unsigned &H) {
 static LoaderOptions loaderOptions() {
   LoaderOptions L;
   L.Mode = Mode;
+  L.AAPolicy = AAPolicy;
+  L.AASymbols = AASymbols;
   L.SlcPath = SlcPath;
   L.CacheDir = CacheDir;
   L.IncludeDirs = IncludeDirs;
@@ -105,35 +115,21 @@ static LoaderOptions loaderOptions() {
   return L;
 }
 
-/// "shader:FILE[:name=value]...": a compiled light.
-static llvm::Expected<LightSpec> loadLightShader(llvm::StringRef Spec, const Scene &Sc) {
+/// "shader:FILE[:name=value]...": a compiled light, built in point mode or, for a
+/// range surface (\p RangeSurface), in the surface's arithmetic (RangeLight.h).
+static llvm::Expected<LightSpec> loadLightShader(llvm::StringRef Spec, const Scene &Sc,
+                                                 const slrt_shader_desc *RangeSurface) {
   llvm::SmallVector<llvm::StringRef, 8> Parts;
   Spec.split(Parts, ':');
   if (Parts.size() < 2 || Parts[1].empty())
     return llvm::createStringError(llvm::inconvertibleErrorCode(),
                                    "bad --light '" + Spec + "': expected shader:FILE");
-  // Light shaders run in point mode (the range ABI's lights are filled by the
-  // sampler; compiled range lights are not bound yet, see RangeShader.h).
-  LoaderOptions LO = loaderOptions();
-  LO.Mode = "point";
-  auto M = ShaderModule::load(Parts[1].str(), LO);
-  if (!M)
-    return M.takeError();
-  if ((*M)->desc().kind != SLRT_LIGHT)
-    return llvm::createStringError(llvm::inconvertibleErrorCode(),
-                                   "'" + Parts[1] + "' is not a light shader");
-  ParamBlock P = (*M)->defaultParams();
-  for (size_t I = 2; I < Parts.size(); ++I)
-    if (llvm::Error E = (*M)->setParamAssignment(P, Parts[I]))
-      return std::move(E);
-  std::shared_ptr<const ShaderModule> Shared(std::move(*M));
-  LightSpec L;
-  L.LightKind = LightSpec::Kind::Shader;
-  L.Shader = std::make_shared<PointCompiledLight>(Shared, std::move(P), Sc);
-  return L;
+  std::vector<std::string> Assignments(Parts.begin() + 2, Parts.end());
+  return loadCompiledLight(Parts[1].str(), Assignments, loaderOptions(), Sc,
+                           RangeSurface);
 }
 
-static llvm::Error setUpScene(Scene &Sc) {
+static llvm::Error setUpScene(Scene &Sc, const slrt_shader_desc *RangeSurface) {
   auto Kind = parseSurfaceKind(SurfaceName);
   if (!Kind)
     return llvm::createStringError(llvm::inconvertibleErrorCode(),
@@ -150,7 +146,7 @@ static llvm::Error setUpScene(Scene &Sc) {
   if (!Lights.empty())
     Sc.Lights.clear();
   for (const std::string &Spec : Lights) {
-    auto L = llvm::StringRef(Spec).starts_with("shader:") ? loadLightShader(Spec, Sc)
+    auto L = llvm::StringRef(Spec).starts_with("shader:") ? loadLightShader(Spec, Sc, RangeSurface)
                                                           : parseLightSpec(Spec);
     if (!L)
       return L.takeError();
@@ -198,15 +194,17 @@ int main(int Argc, char **Argv) {
                 "with --mode=" + Mode);
   if (llvm::Error E = checkOutputWritable(OutPrefix))
     return fail(std::move(E));
-  Scene Sc = Scene::defaults();
-  if (llvm::Error E = setUpScene(Sc))
-    return fail(std::move(E));
   auto Module = ShaderModule::load(Input, loaderOptions());
   if (!Module)
     return fail(Module.takeError());
   const slrt_shader_desc &D = (*Module)->desc();
   if (D.kind != SLRT_SURFACE)
     return fail("'" + Input + "' is not a surface shader");
+  // The lights after the surface: compiled lights of a range run are built in the
+  // surface's arithmetic (its descriptor's mode, policy and K).
+  Scene Sc = Scene::defaults();
+  if (llvm::Error E = setUpScene(Sc, Mode == "point" ? nullptr : &D))
+    return fail(std::move(E));
   ParamBlock Block = (*Module)->defaultParams();
   for (const std::string &P : Params)
     if (llvm::Error E = (*Module)->setParamAssignment(Block, P))

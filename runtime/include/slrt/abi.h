@@ -47,7 +47,7 @@ extern "C" {
 #endif
 
 /** Version of this interface; bumped on every incompatible change. */
-#define SLRT_ABI_VERSION 2
+#define SLRT_ABI_VERSION 3
 
 /** The RSL shader kinds. */
 typedef enum slrt_shader_kind {
@@ -170,6 +170,13 @@ typedef struct slrt_shader_desc {
   /** Globals read at the shifted points (at_du / at_dv), same bits as
    *  globals_read; 0 when needs_derivs is 0. */
   unsigned long globals_shifted;
+  /** AA: 1 when the type is the mixed form of aa_symbols' bounded type (slrt_amK:
+   *  the form plus an interval hull, the state is slrt_amK_state); 0 otherwise. */
+  int aa_mixed;
+  /** How at_du / at_dv are read when needs_derivs: 0 (dd) they are the globals at
+   *  the shifted points (u + du, v) and (u, v + dv); 1 (ad) they are the partial
+   *  derivatives d/du and d/dv of the globals (globals_shifted lists which). */
+  int deriv_mode;
 } slrt_shader_desc;
 
 /* ---- helpers the emitted point-mode code calls (abi_point.c) -------------- */
@@ -229,6 +236,10 @@ int slrt_solar_admit(slrt_vec3 axis, double angle, slrt_vec3 *L);
  *               needs_derivs; in AA with the same noise symbols e_u = slot 0,
  *               e_v = slot 1 as g), the lights, the named spaces, the clipping
  *               planes, and loop_cap_hits, which capped range loops increment;
+ *               light shaders also write light_admit, the admission weight of
+ *               their illuminate / solar (the host reads it to tell a light that
+ *               surely reaches the area from one that may not, see
+ *               docs/sampler.md, "Compiled light shaders in range modes");
  * and the helpers the emitted range code calls (see docs/codegen.md). The host
  * of the full policy calls slrt_aaf_reset() before it builds the inputs of an area
  * sample, never between the inputs and the shader (the shader draws fresh symbols
@@ -257,6 +268,10 @@ int slrt_solar_admit(slrt_vec3 axis, double angle, slrt_vec3 *L);
     int num_spaces;                                                                     \
     double near_clip, far_clip;                                                         \
     unsigned long loop_cap_hits;                                                        \
+    /* Light shaders: the admission weight of their illuminate / solar over the area   \
+       (1 surely admitted, 0 surely not, else undecided), or-ed over the statements \
+       by the emitted code; the host sets it to 0 before eval_range. */              \
+    T light_admit;                                                                      \
   } PFX##state;                                                                           \
   /** Blend of triples by one weight (each component as PFX##blend). */                  \
   T3 PFX##v3_blend(T w, T3 a, T3 b);                                                      \
@@ -300,6 +315,9 @@ SLRT_RANGE_ABI_DECLARE(slrt_aa2, slrt_aa2_3, slrt_aa2_)
 SLRT_RANGE_ABI_DECLARE(slrt_aa4, slrt_aa4_3, slrt_aa4_)
 SLRT_RANGE_ABI_DECLARE(slrt_aa8, slrt_aa8_3, slrt_aa8_)
 SLRT_RANGE_ABI_DECLARE(slrt_aaf, slrt_aaf_3, slrt_aaf_)
+SLRT_RANGE_ABI_DECLARE(slrt_am2, slrt_am2_3, slrt_am2_)
+SLRT_RANGE_ABI_DECLARE(slrt_am4, slrt_am4_3, slrt_am4_)
+SLRT_RANGE_ABI_DECLARE(slrt_am8, slrt_am8_3, slrt_am8_)
 
 /** IA spellings of the AA names the emitter uses. */
 static inline slrt_interval slrt_ia_const(double c) { return slrt_ia_point(c); }

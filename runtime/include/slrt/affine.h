@@ -7,6 +7,11 @@
  *    Triples: slrt_aa2_3, slrt_aa4_3, slrt_aa8_3.
  *  full (the paper's method): slrt_aaf, a sparse sorted list of (symbol, coefficient)
  *    with a fresh symbol per nonaffine operation, from slrt/affine_full.h.
+ *  mixed: types slrt_am2, slrt_am4, slrt_am8 (triples slrt_amK_3) -- the bounded form
+ *    of that K plus an interval hull, intersected in every range query and kept by
+ *    interval arithmetic beside each operation (slrt/affine_mixed_impl.h): never wider
+ *    than IA or the bounded form; same API as the bounded types, plus form(m) and
+ *    from_form(f, h).
  *
  * API of the bounded family, shown for K = 4 (replace aa4 by aa2 / aa8):
  *   construction: slrt_aa4_const(c), _entire(), _input(c, h, slot), _from_interval(X)
@@ -53,6 +58,20 @@ extern "C" {
 #undef SLRT_AAK_T3
 #undef SLRT_AAK3
 
+#define SLRT_AMK_T slrt_am2
+#define SLRT_AMK(name) slrt_am2_##name
+#define SLRT_AMK_T3 slrt_am2_3
+#define SLRT_AMK3(name) slrt_am2_3_##name
+#define SLRT_AMB_T slrt_aa2
+#define SLRT_AMB(name) slrt_aa2_##name
+#include "slrt/affine_mixed_impl.h"
+#undef SLRT_AMK_T
+#undef SLRT_AMK
+#undef SLRT_AMK_T3
+#undef SLRT_AMK3
+#undef SLRT_AMB_T
+#undef SLRT_AMB
+
 #define SLRT_AAK_K 4
 #define SLRT_AAK_T slrt_aa4
 #define SLRT_AAK(name) slrt_aa4_##name
@@ -67,6 +86,20 @@ extern "C" {
 #undef SLRT_AAK_T3
 #undef SLRT_AAK3
 
+#define SLRT_AMK_T slrt_am4
+#define SLRT_AMK(name) slrt_am4_##name
+#define SLRT_AMK_T3 slrt_am4_3
+#define SLRT_AMK3(name) slrt_am4_3_##name
+#define SLRT_AMB_T slrt_aa4
+#define SLRT_AMB(name) slrt_aa4_##name
+#include "slrt/affine_mixed_impl.h"
+#undef SLRT_AMK_T
+#undef SLRT_AMK
+#undef SLRT_AMK_T3
+#undef SLRT_AMK3
+#undef SLRT_AMB_T
+#undef SLRT_AMB
+
 #define SLRT_AAK_K 8
 #define SLRT_AAK_T slrt_aa8
 #define SLRT_AAK(name) slrt_aa8_##name
@@ -80,6 +113,20 @@ extern "C" {
 #undef SLRT_AAK
 #undef SLRT_AAK_T3
 #undef SLRT_AAK3
+
+#define SLRT_AMK_T slrt_am8
+#define SLRT_AMK(name) slrt_am8_##name
+#define SLRT_AMK_T3 slrt_am8_3
+#define SLRT_AMK3(name) slrt_am8_3_##name
+#define SLRT_AMB_T slrt_aa8
+#define SLRT_AMB(name) slrt_aa8_##name
+#include "slrt/affine_mixed_impl.h"
+#undef SLRT_AMK_T
+#undef SLRT_AMK
+#undef SLRT_AMK_T3
+#undef SLRT_AMK3
+#undef SLRT_AMB_T
+#undef SLRT_AMB
 
 #ifdef __cplusplus
 }

@@ -1,41 +1,67 @@
 /* slrt/affine_common_impl.h -- the operations shared by every affine type (bounded
- * slrt_aaK and full slrt_aaf), written on top of each type's core operations: const,
- * entire, from_interval, range, radius, add, sub, neg, addc, scale, divc, mul, lin and
- * weight. Included by slrt/affine.h and slrt/affine_full.h with SLRT_AAK_T and
- * SLRT_AAK(name) defined. No include guard on purpose.
+ * slrt_aaK, full slrt_aaf and mixed slrt_amK), written on top of each type's core
+ * operations: const, entire, from_interval, range, radius, add, sub, neg, addc, scale,
+ * divc, mul, lin and weight. Included by slrt/affine.h, slrt/affine_full.h and
+ * slrt/affine_mixed_impl.h with SLRT_AAK_T and SLRT_AAK(name) defined. No include
+ * guard on purpose.
+ *
+ * Hooks a type may define before including (slrt/affine_mixed_impl.h does):
+ *   SLRT_AAK_MIXED        the type supplies widen() and the two macros below;
+ *   SLRT_AAK_CENTRE(a)    the centre of the form (default (a).c);
+ *   SLRT_AAK_HULL(z, H)   z with the interval H known to enclose its value as well
+ *                         (default: z, and H is not evaluated). Every function below
+ *                         passes the interval extension of itself over its operands'
+ *                         ranges, so the mixed types keep an interval hull no wider than
+ *                         interval arithmetic's (docs/runtime-math.md section 6).
  */
 
-static inline SLRT_AAK_T SLRT_AAK(sqr)(SLRT_AAK_T a) { return SLRT_AAK(mul)(a, a); }
+#ifndef SLRT_AAK_MIXED
+#define SLRT_AAK_CENTRE(a) ((a).c)
+#define SLRT_AAK_HULL(z, H) (z)
+/** z widened by e >= 0 (an error of the computation that produced z). */
+static inline SLRT_AAK_T SLRT_AAK(widen)(SLRT_AAK_T z, double e) {
+  z.r = slrt_rad_up(z.r + e);
+  return z;
+}
+#endif
+
+static inline SLRT_AAK_T SLRT_AAK(sqr)(SLRT_AAK_T a) {
+  return SLRT_AAK_HULL(SLRT_AAK(mul)(a, a), slrt_ia_sqr(SLRT_AAK(range)(a)));
+}
 static inline SLRT_AAK_T SLRT_AAK(recip)(SLRT_AAK_T a) {
   slrt_interval X = SLRT_AAK(range)(a);
-  return SLRT_AAK(lin)(a, slrt_lin_recip(a.c, X.lo, X.hi));
+  return SLRT_AAK_HULL(SLRT_AAK(lin)(a, slrt_lin_recip(SLRT_AAK_CENTRE(a), X.lo, X.hi)),
+                       slrt_ia_recip(X));
 }
 /** a / b = a * (1/b). */
 static inline SLRT_AAK_T SLRT_AAK(div)(SLRT_AAK_T a, SLRT_AAK_T b) {
-  return SLRT_AAK(mul)(a, SLRT_AAK(recip)(b));
+  return SLRT_AAK_HULL(SLRT_AAK(mul)(a, SLRT_AAK(recip)(b)),
+                       slrt_ia_div(SLRT_AAK(range)(a), SLRT_AAK(range)(b)));
 }
 /* ---- univariate functions through slrt_lin ------------------------------------------- */
 
-#define SLRT_AAK_UNARY(fn)                                                               \
+/* IA: the interval extension of fn over the operand's range (the mixed types' hull). */
+#define SLRT_AAK_UNARY(fn, IA)                                                           \
   static inline SLRT_AAK_T SLRT_AAK(fn)(SLRT_AAK_T a) {                                  \
     slrt_interval X = SLRT_AAK(range)(a);                                                \
-    return SLRT_AAK(lin)(a, slrt_lin_##fn(a.c, X.lo, X.hi));                             \
+    return SLRT_AAK_HULL(SLRT_AAK(lin)(a, slrt_lin_##fn(SLRT_AAK_CENTRE(a), X.lo, X.hi)), \
+                         IA);                                                            \
   }
-SLRT_AAK_UNARY(sqrt)
-SLRT_AAK_UNARY(inversesqrt)
-SLRT_AAK_UNARY(exp)
-SLRT_AAK_UNARY(log)
-SLRT_AAK_UNARY(tan)
-SLRT_AAK_UNARY(asin)
-SLRT_AAK_UNARY(acos)
-SLRT_AAK_UNARY(atan)
-SLRT_AAK_UNARY(abs)
-SLRT_AAK_UNARY(max0)
-SLRT_AAK_UNARY(sign)
-SLRT_AAK_UNARY(floor)
-SLRT_AAK_UNARY(ceil)
-SLRT_AAK_UNARY(round)
-SLRT_AAK_UNARY(hermite)
+SLRT_AAK_UNARY(sqrt, slrt_ia_sqrt(X))
+SLRT_AAK_UNARY(inversesqrt, slrt_ia_inversesqrt(X))
+SLRT_AAK_UNARY(exp, slrt_ia_exp(X))
+SLRT_AAK_UNARY(log, slrt_ia_log(X))
+SLRT_AAK_UNARY(tan, slrt_ia_tan(X))
+SLRT_AAK_UNARY(asin, slrt_ia_asin(X))
+SLRT_AAK_UNARY(acos, slrt_ia_acos(X))
+SLRT_AAK_UNARY(atan, slrt_ia_atan(X))
+SLRT_AAK_UNARY(abs, slrt_ia_abs(X))
+SLRT_AAK_UNARY(max0, slrt_ia_max(X, slrt_ia_point(0.0)))
+SLRT_AAK_UNARY(sign, slrt_ia_sign(X))
+SLRT_AAK_UNARY(floor, slrt_ia_floor(X))
+SLRT_AAK_UNARY(ceil, slrt_ia_ceil(X))
+SLRT_AAK_UNARY(round, slrt_ia_round(X))
+SLRT_AAK_UNARY(hermite, slrt_ia_hermite(X))
 #undef SLRT_AAK_UNARY
 
 /* sin, cos: radius(a) >= |t - a.c| for every value t of the form, so a small form takes
@@ -45,9 +71,11 @@ SLRT_AAK_UNARY(hermite)
     double hx = SLRT_AAK(radius)(a);                                                     \
     slrt_interval X;                                                                     \
     if (hx <= 0.5)                                                                       \
-      return SLRT_AAK(lin)(a, slrt_lin_##fn##_small(a.c, hx));                           \
+      return SLRT_AAK_HULL(SLRT_AAK(lin)(a, slrt_lin_##fn##_small(SLRT_AAK_CENTRE(a), hx)), \
+                           slrt_ia_##fn(SLRT_AAK(range)(a)));                            \
     X = SLRT_AAK(range)(a);                                                              \
-    return SLRT_AAK(lin)(a, slrt_lin_##fn(a.c, X.lo, X.hi));                             \
+    return SLRT_AAK_HULL(SLRT_AAK(lin)(a, slrt_lin_##fn(SLRT_AAK_CENTRE(a), X.lo, X.hi)), \
+                         slrt_ia_##fn(X));                                               \
   }
 SLRT_AAK_SINCOS(sin)
 SLRT_AAK_SINCOS(cos)
@@ -55,7 +83,8 @@ SLRT_AAK_SINCOS(cos)
 
 /** log(a) / log(base). */
 static inline SLRT_AAK_T SLRT_AAK(log_base)(SLRT_AAK_T a, SLRT_AAK_T base) {
-  return SLRT_AAK(div)(SLRT_AAK(log)(a), SLRT_AAK(log)(base));
+  return SLRT_AAK_HULL(SLRT_AAK(div)(SLRT_AAK(log)(a), SLRT_AAK(log)(base)),
+                       slrt_ia_log_base(SLRT_AAK(range)(a), SLRT_AAK(range)(base)));
 }
 /** a^n for an integer n. */
 static inline SLRT_AAK_T SLRT_AAK(powi)(SLRT_AAK_T a, int n) {
@@ -69,7 +98,8 @@ static inline SLRT_AAK_T SLRT_AAK(powi)(SLRT_AAK_T a, int n) {
   if (n < 0)
     return SLRT_AAK(recip)(SLRT_AAK(powi)(a, -n));
   X = SLRT_AAK(range)(a);
-  return SLRT_AAK(lin)(a, slrt_lin_powi(a.c, X.lo, X.hi, n));
+  return SLRT_AAK_HULL(SLRT_AAK(lin)(a, slrt_lin_powi(SLRT_AAK_CENTRE(a), X.lo, X.hi, n)),
+                       slrt_ia_powi(X, n));
 }
 /** a^p for a real constant p (a clipped to [0, inf) unless p is an integer). */
 static inline SLRT_AAK_T SLRT_AAK(powr)(SLRT_AAK_T a, double p) {
@@ -77,14 +107,23 @@ static inline SLRT_AAK_T SLRT_AAK(powr)(SLRT_AAK_T a, double p) {
   if (p == floor(p) && fabs(p) <= 1024)
     return SLRT_AAK(powi)(a, (int)p);
   X = SLRT_AAK(range)(a);
-  return SLRT_AAK(lin)(a, slrt_lin_powr(a.c, X.lo, X.hi, p));
+  return SLRT_AAK_HULL(SLRT_AAK(lin)(a, slrt_lin_powr(SLRT_AAK_CENTRE(a), X.lo, X.hi, p)),
+                       slrt_ia_powr(X, p));
 }
-/** a^b for forms: exp(b log a) (a > 0); a constant integer b uses powi. */
+/** a^b for forms: exp(b log a) (a >= 0); a constant b uses powr / powi; a range of a
+ *  that reaches below 0 gives the interval enclosure. */
 static inline SLRT_AAK_T SLRT_AAK(pow)(SLRT_AAK_T a, SLRT_AAK_T b) {
   slrt_interval B = SLRT_AAK(range)(b);
+  slrt_interval A;
   if (B.lo == B.hi)
     return SLRT_AAK(powr)(a, B.lo);
-  return SLRT_AAK(exp)(SLRT_AAK(mul)(b, SLRT_AAK(log)(a)));
+  /* a < 0 is in pow's domain only at the integers of b, where exp(b log a) does not
+     hold: the interval enclosure (slrt_ia_pow) covers that case */
+  A = SLRT_AAK(range)(a);
+  if (!(A.lo >= 0))
+    return SLRT_AAK(from_interval)(slrt_ia_pow(A, B));
+  return SLRT_AAK_HULL(SLRT_AAK(exp)(SLRT_AAK(mul)(b, SLRT_AAK(log)(a))),
+                       slrt_ia_pow(A, B));
 }
 /** atan2(y, x): atan(y/x) (+-pi) or pi/2 - atan(x/y) on the half planes where they hold,
  *  else the interval enclosure. */
@@ -92,12 +131,12 @@ static inline SLRT_AAK_T SLRT_AAK(atan2)(SLRT_AAK_T y, SLRT_AAK_T x) {
   slrt_interval X = SLRT_AAK(range)(x), Y = SLRT_AAK(range)(y);
   slrt_interval pi2 = {0.5 * SLRT_PI_LO, 0.5 * SLRT_PI_HI};
   if (X.lo > 0)
-    return SLRT_AAK(atan)(SLRT_AAK(div)(y, x));
+    return SLRT_AAK_HULL(SLRT_AAK(atan)(SLRT_AAK(div)(y, x)), slrt_ia_atan2(Y, X));
   if (Y.lo > 0 || Y.hi < 0) {
     /* atan2 = +-pi/2 - atan(x/y) */
     SLRT_AAK_T t = SLRT_AAK(neg)(SLRT_AAK(atan)(SLRT_AAK(div)(x, y)));
     SLRT_AAK_T k = SLRT_AAK(from_interval)(Y.lo > 0 ? pi2 : slrt_ia_neg(pi2));
-    return SLRT_AAK(add)(t, k);
+    return SLRT_AAK_HULL(SLRT_AAK(add)(t, k), slrt_ia_atan2(Y, X));
   }
   return SLRT_AAK(from_interval)(slrt_ia_atan2(Y, X));
 }
@@ -105,10 +144,12 @@ static inline SLRT_AAK_T SLRT_AAK(atan2)(SLRT_AAK_T y, SLRT_AAK_T x) {
 /* ---- min, max, clamp, mod (through max0, the paper's max(x,y) = max0(x-y) + y) --------- */
 
 static inline SLRT_AAK_T SLRT_AAK(max)(SLRT_AAK_T a, SLRT_AAK_T b) {
-  return SLRT_AAK(add)(b, SLRT_AAK(max0)(SLRT_AAK(sub)(a, b)));
+  return SLRT_AAK_HULL(SLRT_AAK(add)(b, SLRT_AAK(max0)(SLRT_AAK(sub)(a, b))),
+                       slrt_ia_max(SLRT_AAK(range)(a), SLRT_AAK(range)(b)));
 }
 static inline SLRT_AAK_T SLRT_AAK(min)(SLRT_AAK_T a, SLRT_AAK_T b) {
-  return SLRT_AAK(sub)(a, SLRT_AAK(max0)(SLRT_AAK(sub)(a, b)));
+  return SLRT_AAK_HULL(SLRT_AAK(sub)(a, SLRT_AAK(max0)(SLRT_AAK(sub)(a, b))),
+                       slrt_ia_min(SLRT_AAK(range)(a), SLRT_AAK(range)(b)));
 }
 static inline SLRT_AAK_T SLRT_AAK(clamp)(SLRT_AAK_T a, SLRT_AAK_T lo, SLRT_AAK_T hi) {
   return SLRT_AAK(min)(SLRT_AAK(max)(a, lo), hi);
@@ -122,9 +163,10 @@ static inline SLRT_AAK_T SLRT_AAK(modc)(SLRT_AAK_T a, double k) {
   q = slrt_ia_floor(slrt_ia_div(SLRT_AAK(range)(a), slrt_ia_point(k)));
   if (q.lo == q.hi && fabs(q.lo) <= DBL_MAX)
   {
-    SLRT_AAK_T kq = SLRT_AAK(const)(-k * q.lo); /* rounded: its half ulp goes to r */
-    kq.r = fabs(kq.c) * 0x1p-52;
-    return SLRT_AAK(add)(a, kq);
+    double kql = -k * q.lo; /* rounded: its half ulp widens the constant */
+    SLRT_AAK_T kq = SLRT_AAK(widen)(SLRT_AAK(const)(kql), fabs(kql) * 0x1p-52);
+    return SLRT_AAK_HULL(SLRT_AAK(add)(a, kq),
+                         slrt_ia_mod(SLRT_AAK(range)(a), slrt_ia_point(k)));
   }
   return SLRT_AAK(from_interval)(k > 0 ? slrt_ia_make(0.0, k) : slrt_ia_make(k, 0.0));
 }
@@ -135,17 +177,20 @@ static inline SLRT_AAK_T SLRT_AAK(mod)(SLRT_AAK_T a, SLRT_AAK_T b) {
     return SLRT_AAK(modc)(a, B.lo);
   if (!(B.lo > 0 || B.hi < 0))
     return SLRT_AAK(entire)();
-  return SLRT_AAK(sub)(a, SLRT_AAK(mul)(b, SLRT_AAK(floor)(SLRT_AAK(div)(a, b))));
+  return SLRT_AAK_HULL(
+      SLRT_AAK(sub)(a, SLRT_AAK(mul)(b, SLRT_AAK(floor)(SLRT_AAK(div)(a, b)))),
+      slrt_ia_mod(SLRT_AAK(range)(a), B));
 }
 static inline SLRT_AAK_T SLRT_AAK(radians)(SLRT_AAK_T a) {
   SLRT_AAK_T z = SLRT_AAK(scale)(a, 0.017453292519943295);
-  z.r = slrt_rad_up(z.r + (fabs(z.c) + SLRT_AAK(radius)(z)) * 0x1p-52); /* constant */
-  return z;
+  /* the constant's own rounding */
+  z = SLRT_AAK(widen)(z, (fabs(SLRT_AAK_CENTRE(z)) + SLRT_AAK(radius)(z)) * 0x1p-52);
+  return SLRT_AAK_HULL(z, slrt_ia_radians(SLRT_AAK(range)(a)));
 }
 static inline SLRT_AAK_T SLRT_AAK(degrees)(SLRT_AAK_T a) {
   SLRT_AAK_T z = SLRT_AAK(scale)(a, 57.295779513082323);
-  z.r = slrt_rad_up(z.r + (fabs(z.c) + SLRT_AAK(radius)(z)) * 0x1p-52);
-  return z;
+  z = SLRT_AAK(widen)(z, (fabs(SLRT_AAK_CENTRE(z)) + SLRT_AAK(radius)(z)) * 0x1p-52);
+  return SLRT_AAK_HULL(z, slrt_ia_degrees(SLRT_AAK(range)(a)));
 }
 
 /* ---- comparisons as weights (the paper's step(y - x)), logic, blending ----------------- */
@@ -159,6 +204,8 @@ static inline SLRT_AAK_T SLRT_AAK(le)(SLRT_AAK_T x, SLRT_AAK_T y) {
   slrt_interval d = SLRT_AAK(range)(SLRT_AAK(sub)(y, x));
   return SLRT_AAK(weight)(d.lo >= 0, d.hi < 0);
 }
+/* (the weights 0, 1 and 1/2 +- 1/2 are exact in every type; a mixed weight's hull
+   is {0}, {1} or [0, 1]) */
 static inline SLRT_AAK_T SLRT_AAK(gt)(SLRT_AAK_T x, SLRT_AAK_T y) {
   return SLRT_AAK(lt)(y, x);
 }
@@ -170,13 +217,15 @@ static inline SLRT_AAK_T SLRT_AAK(eq)(SLRT_AAK_T x, SLRT_AAK_T y) {
   return SLRT_AAK(weight)(d.lo == 0 && d.hi == 0, d.lo > 0 || d.hi < 0);
 }
 static inline SLRT_AAK_T SLRT_AAK(not)(SLRT_AAK_T w) {
-  return SLRT_AAK(addc)(SLRT_AAK(neg)(w), 1.0);
+  return SLRT_AAK_HULL(SLRT_AAK(addc)(SLRT_AAK(neg)(w), 1.0),
+                       slrt_ia_not(SLRT_AAK(range)(w)));
 }
 static inline SLRT_AAK_T SLRT_AAK(ne)(SLRT_AAK_T x, SLRT_AAK_T y) {
   return SLRT_AAK(not)(SLRT_AAK(eq)(x, y));
 }
 static inline SLRT_AAK_T SLRT_AAK(and)(SLRT_AAK_T a, SLRT_AAK_T b) {
-  return SLRT_AAK(mul)(a, b);
+  return SLRT_AAK_HULL(SLRT_AAK(mul)(a, b),
+                       slrt_ia_mul(SLRT_AAK(range)(a), SLRT_AAK(range)(b)));
 }
 /** a or b = 1 - (1 - a)(1 - b). */
 static inline SLRT_AAK_T SLRT_AAK(or)(SLRT_AAK_T a, SLRT_AAK_T b) {
@@ -189,7 +238,8 @@ static inline SLRT_AAK_T SLRT_AAK(blend)(SLRT_AAK_T w, SLRT_AAK_T a, SLRT_AAK_T 
     return a;
   if (W.lo >= 0.0 && W.hi <= 0.0)
     return b;
-  return SLRT_AAK(add)(b, SLRT_AAK(mul)(w, SLRT_AAK(sub)(a, b)));
+  return SLRT_AAK_HULL(SLRT_AAK(add)(b, SLRT_AAK(mul)(w, SLRT_AAK(sub)(a, b))),
+                       slrt_ia_blend(W, SLRT_AAK(range)(a), SLRT_AAK(range)(b)));
 }
 /** RSL step(edge, x) = x < edge ? 0 : 1. */
 static inline SLRT_AAK_T SLRT_AAK(step)(SLRT_AAK_T edge, SLRT_AAK_T x) {
@@ -208,10 +258,14 @@ static inline SLRT_AAK_T SLRT_AAK(smoothstep)(SLRT_AAK_T e0, SLRT_AAK_T e1,
     return SLRT_AAK(weight)(0, 0);
   t = SLRT_AAK(div)(SLRT_AAK(sub)(x, e0), SLRT_AAK(sub)(e1, e0));
   t = SLRT_AAK(clamp)(t, SLRT_AAK(const)(0.0), SLRT_AAK(const)(1.0));
-  return SLRT_AAK(hermite)(t);
+  return SLRT_AAK_HULL(SLRT_AAK(hermite)(t), slrt_ia_smoothstep(E0, E1, X));
 }
 /** RSL mix(a, b, t) = a + t (b - a). */
 static inline SLRT_AAK_T SLRT_AAK(mix)(SLRT_AAK_T a, SLRT_AAK_T b, SLRT_AAK_T t) {
-  return SLRT_AAK(add)(a, SLRT_AAK(mul)(t, SLRT_AAK(sub)(b, a)));
+  return SLRT_AAK_HULL(SLRT_AAK(add)(a, SLRT_AAK(mul)(t, SLRT_AAK(sub)(b, a))),
+                       slrt_ia_mix(SLRT_AAK(range)(a), SLRT_AAK(range)(b),
+                                   SLRT_AAK(range)(t)));
 }
 
+#undef SLRT_AAK_CENTRE
+#undef SLRT_AAK_HULL

@@ -1,7 +1,8 @@
 /* slrt/affine_k.h -- one affine type chosen by a macro, for emitted code.
  *
  * API: define SLRT_AA_K before including (2, 4 or 8 for the bounded types, 0 for the
- * full forms; default 4). Then slrt_aa is the chosen type, slrt_aa3 its triple, and
+ * full forms; default 4), and SLRT_AA_MIXED 1 for the mixed type slrt_amK of that K
+ * (form plus interval hull; default 0). Then slrt_aa is the chosen type, slrt_aa3 its triple, and
  * slrt_aa_NAME / slrt_aa3_NAME are the functions of slrt/affine.h for that type, e.g.
  *   #define SLRT_AA_K 2
  *   #include "slrt/affine_k.h"
@@ -21,7 +22,28 @@
 #define SLRT_AA_K 4
 #endif
 
-#if SLRT_AA_K == 2
+#ifndef SLRT_AA_MIXED
+#define SLRT_AA_MIXED 0
+#endif
+
+#if SLRT_AA_MIXED && SLRT_AA_K == 2
+typedef slrt_am2 slrt_aa;
+typedef slrt_am2_3 slrt_aa3;
+#define SLRT_AA_SEL(name) slrt_am2_##name
+#define SLRT_AA3_SEL(name) slrt_am2_3_##name
+#elif SLRT_AA_MIXED && SLRT_AA_K == 4
+typedef slrt_am4 slrt_aa;
+typedef slrt_am4_3 slrt_aa3;
+#define SLRT_AA_SEL(name) slrt_am4_##name
+#define SLRT_AA3_SEL(name) slrt_am4_3_##name
+#elif SLRT_AA_MIXED && SLRT_AA_K == 8
+typedef slrt_am8 slrt_aa;
+typedef slrt_am8_3 slrt_aa3;
+#define SLRT_AA_SEL(name) slrt_am8_##name
+#define SLRT_AA3_SEL(name) slrt_am8_3_##name
+#elif SLRT_AA_MIXED
+#error "SLRT_AA_MIXED needs SLRT_AA_K 2, 4 or 8"
+#elif SLRT_AA_K == 2
 typedef slrt_aa2 slrt_aa;
 typedef slrt_aa2_3 slrt_aa3;
 #define SLRT_AA_SEL(name) slrt_aa2_##name

@@ -408,8 +408,15 @@ static inline slrt_interval slrt_ia_eq(slrt_interval x, slrt_interval y) {
     return slrt_ia_point(0.0);
   return slrt_ia_make(0.0, 1.0);
 }
+/** 1 - w; exact for the usual weights 0, 1/2, 1 (and any w in [1/2, 2]), widened one
+ *  ulp outward where the subtraction rounded. */
 static inline slrt_interval slrt_ia_not(slrt_interval w) {
-  slrt_interval r = {1.0 - w.hi, 1.0 - w.lo};
+  double lo = 1.0 - w.hi, hi = 1.0 - w.lo;
+  slrt_interval r;
+  r.lo = slrt_two_sum_err(1.0, -w.hi, lo) == 0.0 ? lo : slrt_dn(lo);
+  r.hi = slrt_two_sum_err(1.0, -w.lo, hi) == 0.0 ? hi : slrt_up(hi);
+  if (!(w.lo > -SLRT_INF && w.hi < SLRT_INF))
+    return slrt_ia_make(-w.hi < -SLRT_INF ? -SLRT_INF : 1.0 - w.hi, 1.0 - w.lo);
   return r;
 }
 static inline slrt_interval slrt_ia_ne(slrt_interval x, slrt_interval y) {
@@ -443,6 +450,15 @@ static inline slrt_interval slrt_ia_hermite_pt(double t) {
   slrt_interval r = slrt_ia_mul(slrt_ia_sqr(T), slrt_ia_sub(slrt_ia_point(3.0),
                                                             slrt_ia_scale(T, 2.0)));
   return slrt_ia_intersect(r, slrt_ia_make(0.0, 1.0));
+}
+/** Hermite h(t) = t*t*(3-2t) of t clamped to [0, 1] (smoothstep's core; h is
+ *  increasing there), over a range. */
+static inline slrt_interval slrt_ia_hermite(slrt_interval t) {
+  t = slrt_ia_intersect(t, slrt_ia_make(0.0, 1.0));
+  if (!(t.lo <= t.hi))
+    return slrt_ia_make(0.0, 1.0);
+  slrt_interval r = {slrt_ia_hermite_pt(t.lo).lo, slrt_ia_hermite_pt(t.hi).hi};
+  return r;
 }
 /** RSL smoothstep(e0, e1, x): 0 below e0, 1 at or above e1, Hermite in between. */
 static inline slrt_interval slrt_ia_smoothstep(slrt_interval e0, slrt_interval e1,

@@ -78,6 +78,10 @@ SLRT_NOISE_AA_DECLARE(slrt_aa2, slrt_aa2_3, slrt_aa2_)
 SLRT_NOISE_AA_DECLARE(slrt_aa4, slrt_aa4_3, slrt_aa4_)
 SLRT_NOISE_AA_DECLARE(slrt_aa8, slrt_aa8_3, slrt_aa8_)
 SLRT_NOISE_AA_DECLARE(slrt_aaf, slrt_aaf_3, slrt_aaf_)
+/* the mixed types (runtime/src/noise_am.c) */
+SLRT_NOISE_AA_DECLARE(slrt_am2, slrt_am2_3, slrt_am2_)
+SLRT_NOISE_AA_DECLARE(slrt_am4, slrt_am4_3, slrt_am4_)
+SLRT_NOISE_AA_DECLARE(slrt_am8, slrt_am8_3, slrt_am8_)
 
 #ifdef __cplusplus
 }

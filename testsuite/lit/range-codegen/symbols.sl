@@ -11,6 +11,10 @@
 // RUN: %slc --mode=aa --aa-symbols=8 %s -o %t.c && %cc -c %t.c -o %t.o
 // RUN: not %slc --mode=aa --aa-symbols=3 %s -o %t.c 2>&1 | FileCheck %s --check-prefix=BADK
 // RUN: not %slc --mode=aa --aa-policy=lots %s -o %t.c 2>&1 | FileCheck %s --check-prefix=BADP
+// RUN: %slc --mode=aa %s -o - | FileCheck %s --check-prefix=MIXED
+// RUN: %slc --mode=aa --aa-policy=mixed --aa-symbols=8 %s -o - | FileCheck %s --check-prefix=MIXED8
+// RUN: %slc --mode=aa --aa-policy=bounded %s -o - | FileCheck %s --check-prefix=BOUNDED
+// RUN: %slc --mode=aa --aa-policy=mixed --aa-symbols=2 %s -o %t.m2.c && %cc -c %t.m2.c -o %t.m2.o
 surface syms(float n = 4)
 {
     float a = sin(s * 10);
@@ -35,4 +39,16 @@ surface syms(float n = 4)
 // K8: st->g.Ci =
 // NONE-NOT: slrt_aa_fresh
 // BADK: error: --aa-symbols must be 2, 4 or 8 (got 3)
-// BADP: error: unknown --aa-policy 'lots' (expected full or bounded)
+// BADP: error: unknown --aa-policy 'lots' (expected mixed, bounded or full)
+// The mixed policy (the default): the bounded type of K plus an interval hull.
+// MIXED: --aa-policy=mixed --aa-symbols=4
+// MIXED: #define SLRT_AA_K 4
+// MIXED-NEXT: #define SLRT_AA_MIXED 1
+// MIXED: 4, /* aa_symbols */
+// MIXED: 1, /* aa_mixed */
+// MIXED8: #define SLRT_AA_K 8
+// MIXED8-NEXT: #define SLRT_AA_MIXED 1
+// MIXED8: 1, /* aa_mixed */
+// BOUNDED: --aa-policy=bounded --aa-symbols=4
+// BOUNDED-NOT: SLRT_AA_MIXED
+// BOUNDED: 0, /* aa_mixed */

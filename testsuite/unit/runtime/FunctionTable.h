@@ -27,6 +27,9 @@ struct FnCase {
   slrt_aa4 (*AA4)(const slrt_aa4 *);
   slrt_aa8 (*AA8)(const slrt_aa8 *);
   slrt_aaf (*AAF)(const slrt_aaf *);
+  slrt_am2 (*AM2)(const slrt_am2 *);
+  slrt_am4 (*AM4)(const slrt_am4 *);
+  slrt_am8 (*AM8)(const slrt_am8 *);
 };
 
 inline std::ostream &operator<<(std::ostream &OS, const FnCase &F) { return OS << F.Name; }
@@ -36,7 +39,10 @@ inline std::ostream &operator<<(std::ostream &OS, const FnCase &F) { return OS <
          [](const slrt_aa2 *a) { using namespace ov; return BODY; },                    \
          [](const slrt_aa4 *a) { using namespace ov; return BODY; },                    \
          [](const slrt_aa8 *a) { using namespace ov; return BODY; },                    \
-         [](const slrt_aaf *a) { using namespace ov; return BODY; }}
+         [](const slrt_aaf *a) { using namespace ov; return BODY; },                    \
+         [](const slrt_am2 *a) { using namespace ov; return BODY; },                    \
+         [](const slrt_am4 *a) { using namespace ov; return BODY; },                    \
+         [](const slrt_am8 *a) { using namespace ov; return BODY; }}
 
 #define SP(...) std::vector<double>{__VA_ARGS__}
 

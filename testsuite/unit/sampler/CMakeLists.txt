@@ -1,8 +1,9 @@
 # Unit and property tests of the sampler library (surfaces, scene, sampling,
-# outputs, shader loading).
+# outputs, shader loading), compiled light shaders in range runs, and baked range
+# textures against Monte Carlo point sampling.
 slc_add_unittest(sampler_tests
   SOURCES SurfaceTest.cpp SceneTest.cpp SamplerTest.cpp OutputTest.cpp
-          ShaderLoaderTest.cpp
+          ShaderLoaderTest.cpp RangeLightTest.cpp BakeConsistencyTest.cpp
   LIBS slcSampler)
 # The loader tests build the hand-written ABI shaders of the slsample lit tests.
 target_compile_definitions(sampler_tests PRIVATE

@@ -22,6 +22,19 @@
 // At the end the mean widest-channel width of Ci per shader is printed for IA and
 // AA beside each other (the "AA tighter than IA" table of docs/sampler.md).
 //
+// -deriv=ad (ADSoundness): every example surface shader whose build reads
+// derivatives (descriptor needs_derivs) is compiled with --deriv=ad in point mode
+// (the reference: forward-mode derivatives, exact at the point up to the doubles'
+// rounding) and in IA, AA (the default policy), AA bounded K = 2 and AA full; over
+// the same random cells the point-ad Ci and Oi at the corners and 64 random points
+// must lie inside the range-ad outputs, with no tolerance. Point mode's derivative
+// of a builtin without a rule is NaN (the range modes' is the whole line): such
+// point values are counted apart (NaN point values) and assert nothing, so each
+// case also prints how many of its point values were checked. SurfaceDerivatives
+// checks the host side: the sampler's IA / AA derivatives of the globals over a
+// cell contain the point derivatives at points of the cell, and the point
+// derivatives agree with central differences.
+//
 //===----------------------------------------------------------------------===//
 
 #include "sampler/Soundness.h"
@@ -37,6 +50,7 @@
 #include <cstdlib>
 #include <map>
 #include <memory>
+#include <random>
 
 using namespace slc::sampler;
 
@@ -47,9 +61,10 @@ unsigned cellCount() {
   return Full && std::string(Full) == "1" ? 2000 : 200;
 }
 
-LoaderOptions loaderOptions(const std::string &Mode) {
+LoaderOptions loaderOptions(const std::string &Mode, const std::string &Deriv = "dd") {
   LoaderOptions L;
   L.Mode = Mode;
+  L.Deriv = Deriv;
   L.IncludeDirs = {std::string(SLC_SOUNDNESS_EXAMPLES) + "/include"};
   L.CacheDir = ::testing::TempDir() + "slc-soundness-cache";
   return L;
@@ -226,6 +241,172 @@ INSTANTIATE_TEST_SUITE_P(Examples, ExampleSoundness, ::testing::ValuesIn(example
                          [](const ::testing::TestParamInfo<ExampleCase> &I) {
                            return I.param.Name + "_" + I.param.Mode;
                          });
+
+//===-- -deriv=ad ---------------------------------------------------------===//
+
+struct ADCase {
+  std::string Path, Name, Mode, Policy;
+  int Symbols; ///< AA bounded K (0: the default)
+  std::string label() const {
+    return Name + "_" + Mode + (Policy.empty() ? "" : "_" + Policy) +
+           (Symbols ? std::to_string(Symbols) : "");
+  }
+};
+
+[[maybe_unused]] void PrintTo(const ADCase &C, std::ostream *OS) { *OS << C.label(); }
+
+std::vector<ADCase> adCases() {
+  std::vector<ADCase> Cases;
+  for (const ExampleCase &E : exampleCases()) {
+    if (E.Mode == "ia") {
+      Cases.push_back({E.Path, E.Name, "ia", "", 0});
+      continue;
+    }
+    Cases.push_back({E.Path, E.Name, "aa", "", 0});         // the default policy
+    Cases.push_back({E.Path, E.Name, "aa", "bounded", 2}); // bounded, K = 2
+    Cases.push_back({E.Path, E.Name, "aa", "full", 0});    // a symbol per op
+  }
+  return Cases;
+}
+
+/// Examples that take derivatives: their dd builds must say so (needs_derivs), so
+/// that the ad check cannot pass by skipping them.
+bool usesDerivatives(const std::string &Name) {
+  return Name == "bumpmap" || Name == "bluemarble" || Name == "eroded" ||
+         Name == "stripes";
+}
+
+class ADSoundness : public ::testing::TestWithParam<ADCase> {};
+
+TEST_P(ADSoundness, PointADValuesInsideRangeAD) {
+  const ADCase &C = GetParam();
+  // Derivative use shows in the dd build: it reads the shifted streams.
+  auto DD = ShaderModule::load(C.Path, loaderOptions("point", "dd"));
+  ASSERT_TRUE(bool(DD)) << "the point build must compile: "
+                        << llvm::toString(DD.takeError());
+  if ((*DD)->desc().kind != SLRT_SURFACE)
+    GTEST_SKIP() << C.Name << " is not a surface shader";
+  if (usesDerivatives(C.Name))
+    ASSERT_EQ((*DD)->desc().needs_derivs, 1) << C.Name << " takes derivatives";
+  if (!(*DD)->desc().needs_derivs)
+    GTEST_SKIP() << C.Name << " takes no derivatives (its dd and ad builds agree)";
+  auto Point = ShaderModule::load(C.Path, loaderOptions("point", "ad"));
+  ASSERT_TRUE(bool(Point)) << "the point --deriv=ad build must compile: "
+                           << llvm::toString(Point.takeError());
+  // An ad build may need no input derivatives (bluemarble's area(P) reads only
+  // dPdu and dPdv); when it reads them, they are derivatives, not streams.
+  ASSERT_EQ((*Point)->desc().deriv_mode, 1);
+  LoaderOptions RO = loaderOptions(C.Mode, "ad");
+  RO.AAPolicy = C.Policy;
+  RO.AASymbols = C.Symbols;
+  auto Range = ShaderModule::load(C.Path, RO);
+  ASSERT_TRUE(bool(Range)) << "the --mode=" << C.Mode << " --deriv=ad build: "
+                           << llvm::toString(Range.takeError());
+  ASSERT_EQ((*Range)->desc().deriv_mode, 1);
+  ASSERT_EQ((*Range)->desc().needs_derivs, (*Point)->desc().needs_derivs);
+  Scene Sc = Scene::defaults();
+  SoundnessResult R = runCheck(**Point, **Range, Sc);
+  std::printf("ad soundness %-12s %-14s: %llu cells, %llu point values (%llu NaN), "
+              "%llu violations, %llu unbounded cells, mean Ci width %s\n",
+              C.Name.c_str(), C.label().c_str() + C.Name.size() + 1,
+              (unsigned long long)R.Cells, (unsigned long long)R.PointValues,
+              (unsigned long long)R.NaNPointValues, (unsigned long long)R.Violations,
+              (unsigned long long)R.UnboundedCells, fmt(R.MeanCiWidth).c_str());
+  for (const std::string &E : R.Examples)
+    std::printf("  violation: %s\n", E.c_str());
+  EXPECT_EQ(R.Cells, cellCount());
+  EXPECT_EQ(R.Violations, 0u) << C.label();
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, ADSoundness, ::testing::ValuesIn(adCases()),
+                         [](const ::testing::TestParamInfo<ADCase> &I) {
+                           return I.param.label();
+                         });
+
+/// The host's derivatives of the globals (DualArith over the surfaces): over a
+/// cell, the IA and AA enclosures contain the point derivative at random points
+/// of the cell; at a point, the derivative agrees with a central difference.
+template <class A> void checkEnclosure(const Surface &S, unsigned Cells) {
+  std::mt19937_64 Rng(7);
+  std::uniform_real_distribution<double> Unit(0.0, 1.0), Side(-1.0, 1.0);
+  uint64_t Checked = 0, Outside = 0;
+  for (unsigned N = 0; N < Cells; ++N) {
+    double HU = std::ldexp(1.0, -3 - int(Unit(Rng) * 8));
+    double HV = std::ldexp(1.0, -3 - int(Unit(Rng) * 8));
+    double U0 = HU + std::ldexp(std::floor(Unit(Rng) * (1 - 2 * HU) * 1048576), -20);
+    double V0 = HV + std::ldexp(std::floor(Unit(Rng) * (1 - 2 * HV) * 1048576), -20);
+    A::beginSample();
+    SurfaceDerivatives<A> R = evaluateDerivatives<A>(S, {U0, V0, HU, HV}, 2 * HU, 2 * HV);
+    for (int P = 0; P < 16; ++P) {
+      double U = U0 + HU * Side(Rng), V = V0 + HV * Side(Rng);
+      SurfaceDerivatives<PointArith> Pt =
+          evaluateDerivatives<PointArith>(S, {U, V, 0, 0}, 2 * HU, 2 * HV);
+      auto In = [&](const typename A::Real &X, double Y) {
+        slrt_interval I = A::range(X);
+        ++Checked;
+        if (!(Y >= I.lo && Y <= I.hi)) {
+          ++Outside;
+          ADD_FAILURE() << A::Name << ": " << Y << " not in [" << I.lo << ", " << I.hi
+                        << "] at (" << U << ", " << V << ")";
+        }
+      };
+      for (auto [RG, PG] : {std::pair{&R.DU, &Pt.DU}, std::pair{&R.DV, &Pt.DV}}) {
+        for (int I = 0; I < 3; ++I) {
+          In(RG->P[I], PG->P[I]);
+          In(RG->N[I], PG->N[I]);
+          In(RG->dPdu[I], PG->dPdu[I]);
+          In(RG->dPdv[I], PG->dPdv[I]);
+        }
+        In(RG->S, PG->S);
+        In(RG->V, PG->V);
+      }
+    }
+  }
+  EXPECT_EQ(Outside, 0u);
+  EXPECT_GT(Checked, 0u);
+}
+
+TEST(SurfaceDerivatives, RangesContainPointDerivatives) {
+  for (SurfaceKind K : {SurfaceKind::Sphere, SurfaceKind::Plane, SurfaceKind::Cylinder,
+                        SurfaceKind::Torus}) {
+    Surface S;
+    S.Kind = K;
+    SCOPED_TRACE(surfaceKindName(K));
+    checkEnclosure<IntervalArith>(S, 50);
+    checkEnclosure<AffineArith4>(S, 50);
+    checkEnclosure<AffineArithFull>(S, 50);
+  }
+}
+
+TEST(SurfaceDerivatives, PointDerivativesMatchCentralDifferences) {
+  std::mt19937_64 Rng(3);
+  std::uniform_real_distribution<double> Unit(0.05, 0.95);
+  const double H = 1e-6;
+  for (SurfaceKind K : {SurfaceKind::Sphere, SurfaceKind::Plane, SurfaceKind::Cylinder,
+                        SurfaceKind::Torus}) {
+    Surface S;
+    S.Kind = K;
+    for (int N = 0; N < 100; ++N) {
+      double U = Unit(Rng), V = Unit(Rng);
+      auto At = [&](double X, double Y) {
+        return evaluateSurface<PointArith>(S, {X, Y, 0, 0}, 0.01, 0.01);
+      };
+      SurfaceDerivatives<PointArith> D =
+          evaluateDerivatives<PointArith>(S, {U, V, 0, 0}, 0.01, 0.01);
+      auto Pu = At(U + H, V), Mu = At(U - H, V), Pv = At(U, V + H), Mv = At(U, V - H);
+      for (int I = 0; I < 3; ++I) {
+        double Scale = 1 + std::fabs(D.DU.P[I]) + std::fabs(D.DV.P[I]);
+        EXPECT_NEAR(D.DU.P[I], (Pu.P[I] - Mu.P[I]) / (2 * H), 1e-6 * Scale);
+        EXPECT_NEAR(D.DV.P[I], (Pv.P[I] - Mv.P[I]) / (2 * H), 1e-6 * Scale);
+        EXPECT_NEAR(D.DU.N[I], (Pu.N[I] - Mu.N[I]) / (2 * H), 1e-5 * Scale);
+        EXPECT_NEAR(D.DV.N[I], (Pv.N[I] - Mv.N[I]) / (2 * H), 1e-5 * Scale);
+        // P's forward-mode derivative is the closed-form dPdu / dPdv.
+        EXPECT_NEAR(D.DU.P[I], D.Main.dPdu[I], 1e-12 * Scale);
+        EXPECT_NEAR(D.DV.P[I], D.Main.dPdv[I], 1e-12 * Scale);
+      }
+    }
+  }
+}
 
 std::string median(std::vector<double> V) {
   if (V.empty())

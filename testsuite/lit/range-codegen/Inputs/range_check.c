@@ -3,7 +3,8 @@
  *
  * Build: the point C compiled with -Dslc_shader_NAME=point_shader, the range C
  * (--mode=ia or --mode=aa with its SLRT_AA_K) compiled as is, and this file with
- *   -DRANGE_SHADER=slc_shader_NAME and -DRANGE_IA or -DRANGE_AA_K=K (0 = full).
+ *   -DRANGE_SHADER=slc_shader_NAME and -DRANGE_IA or -DRANGE_AA_K=K (0 = full),
+ *   plus -DRANGE_AA_MIXED for the mixed policy (slc's default).
  * Scene: the unit sphere theta = 2 pi u, phi = pi v (the exec harness's), eye
  * (0, 0, 5), one ambient light 0.2 and one point light at (2, 3, 4) with Cl =
  * 20 / |L|^2, "current" = every space. The range state is computed from u and v
@@ -23,6 +24,9 @@
  * of the noise-symbol policies in docs/codegen.md) and the loop-cap hits. */
 #ifdef RANGE_AA_K
 #define SLRT_AA_K RANGE_AA_K
+#endif
+#ifdef RANGE_AA_MIXED
+#define SLRT_AA_MIXED 1
 #endif
 #include "slrt/abi.h"
 

@@ -1,0 +1,87 @@
+/* noise_am.c -- noise over the mixed affine types slrt_am2, slrt_am4, slrt_am8
+ * (slrt/affine_mixed_impl.h): the bounded type's affine noise (noise_aa.c) on the
+ * forms, intersected with the interval noise (noise_ia.c) over the mixed ranges.
+ * Both enclose the noise over the operands' values, so the result does too; it is
+ * never wider than either (docs/noise.md, "Mixed forms").
+ */
+#include "slrt/noise_aa.h"
+
+#define SLRT_NOISE_AM_DEFINE(T, T3, P, B, B3, BP, B3P)                                   \
+  static B3 P##f3(T3 p) { return B3P##make(p.x.f, p.y.f, p.z.f); }                       \
+  static slrt_interval3 P##h3(T3 p) {                                                    \
+    return slrt_ia3_make(P##range(p.x), P##range(p.y), P##range(p.z));                  \
+  }                                                                                      \
+  static T3 P##join3(B3 f, slrt_interval3 h) {                                           \
+    return P##3_make(P##from_form(f.x, h.x), P##from_form(f.y, h.y),                     \
+                     P##from_form(f.z, h.z));                                            \
+  }                                                                                      \
+  T P##noise_signed(int dims, const T x[], const double period[], int channel,           \
+                    slrt_noise_aa_method method) {                                       \
+    B xf[4];                                                                             \
+    slrt_interval xh[4];                                                                 \
+    int i;                                                                               \
+    if (dims < 1 || dims > 4)                                                            \
+      return P##entire();                                                                \
+    for (i = 0; i < dims; ++i) {                                                         \
+      xf[i] = x[i].f;                                                                    \
+      xh[i] = P##range(x[i]);                                                            \
+    }                                                                                    \
+    return P##from_form(BP##noise_signed(dims, xf, period, channel, method),             \
+                        slrt_ia_noise_signed(dims, xh, period, channel));                \
+  }                                                                                      \
+  T P##noise1(T x) { return P##from_form(BP##noise1(x.f), slrt_ia_noise1(P##range(x))); } \
+  T P##noise2(T x, T y) {                                                                \
+    return P##from_form(BP##noise2(x.f, y.f),                                            \
+                        slrt_ia_noise2(P##range(x), P##range(y)));                       \
+  }                                                                                      \
+  T P##noise3(T3 p) { return P##from_form(BP##noise3(P##f3(p)), slrt_ia_noise3(P##h3(p))); } \
+  T P##noise4(T3 p, T t) {                                                               \
+    return P##from_form(BP##noise4(P##f3(p), t.f),                                       \
+                        slrt_ia_noise4(P##h3(p), P##range(t)));                          \
+  }                                                                                      \
+  T3 P##vnoise1(T x) { return P##join3(BP##vnoise1(x.f), slrt_ia_vnoise1(P##range(x))); } \
+  T3 P##vnoise2(T x, T y) {                                                              \
+    return P##join3(BP##vnoise2(x.f, y.f), slrt_ia_vnoise2(P##range(x), P##range(y)));    \
+  }                                                                                      \
+  T3 P##vnoise3(T3 p) { return P##join3(BP##vnoise3(P##f3(p)), slrt_ia_vnoise3(P##h3(p))); } \
+  T3 P##vnoise4(T3 p, T t) {                                                             \
+    return P##join3(BP##vnoise4(P##f3(p), t.f), slrt_ia_vnoise4(P##h3(p), P##range(t)));  \
+  }                                                                                      \
+  T P##pnoise1(T x, double px) {                                                         \
+    return P##from_form(BP##pnoise1(x.f, px), slrt_ia_pnoise1(P##range(x), px));         \
+  }                                                                                      \
+  T P##pnoise2(T x, T y, double px, double py) {                                         \
+    return P##from_form(BP##pnoise2(x.f, y.f, px, py),                                   \
+                        slrt_ia_pnoise2(P##range(x), P##range(y), px, py));              \
+  }                                                                                      \
+  T P##pnoise3(T3 p, slrt_vec3 period) {                                                 \
+    return P##from_form(BP##pnoise3(P##f3(p), period), slrt_ia_pnoise3(P##h3(p), period)); \
+  }                                                                                      \
+  T P##pnoise4(T3 p, T t, slrt_vec3 period, double tperiod) {                            \
+    return P##from_form(BP##pnoise4(P##f3(p), t.f, period, tperiod),                     \
+                        slrt_ia_pnoise4(P##h3(p), P##range(t), period, tperiod));        \
+  }                                                                                      \
+  T3 P##vpnoise3(T3 p, slrt_vec3 period) {                                               \
+    return P##join3(BP##vpnoise3(P##f3(p), period), slrt_ia_vpnoise3(P##h3(p), period));  \
+  }                                                                                      \
+  T P##cellnoise1(T x) {                                                                 \
+    return P##from_form(BP##cellnoise1(x.f), slrt_ia_cellnoise1(P##range(x)));          \
+  }                                                                                      \
+  T P##cellnoise2(T x, T y) {                                                            \
+    return P##from_form(BP##cellnoise2(x.f, y.f),                                        \
+                        slrt_ia_cellnoise2(P##range(x), P##range(y)));                   \
+  }                                                                                      \
+  T P##cellnoise3(T3 p) {                                                                \
+    return P##from_form(BP##cellnoise3(P##f3(p)), slrt_ia_cellnoise3(P##h3(p)));         \
+  }                                                                                      \
+  T P##cellnoise4(T3 p, T t) {                                                           \
+    return P##from_form(BP##cellnoise4(P##f3(p), t.f),                                   \
+                        slrt_ia_cellnoise4(P##h3(p), P##range(t)));                      \
+  }                                                                                      \
+  T3 P##vcellnoise3(T3 p) {                                                              \
+    return P##join3(BP##vcellnoise3(P##f3(p)), slrt_ia_vcellnoise3(P##h3(p)));           \
+  }
+
+SLRT_NOISE_AM_DEFINE(slrt_am2, slrt_am2_3, slrt_am2_, slrt_aa2, slrt_aa2_3, slrt_aa2_, slrt_aa2_3_)
+SLRT_NOISE_AM_DEFINE(slrt_am4, slrt_am4_3, slrt_am4_, slrt_aa4, slrt_aa4_3, slrt_aa4_, slrt_aa4_3_)
+SLRT_NOISE_AM_DEFINE(slrt_am8, slrt_am8_3, slrt_am8_, slrt_aa8, slrt_aa8_3, slrt_aa8_, slrt_aa8_3_)

@@ -1,0 +1,273 @@
+//===- sampler/RangeLight.h - compiled light shaders over an area --*- C++ -*-===//
+//
+// A light shader compiled in the range arithmetic of the surface it lights (IA, or
+// AA with the same policy, K and mixed flag as the surface's descriptor), evaluated
+// once per cell by the surface's RangeCompiledShader (sampler/RangeShader.h):
+//
+//   - the light's state is the range state of the same type (slrt_ia_state,
+//     slrt_aaK_state, ...): Ps = the surface's P over the cell (the same affine
+//     forms, so AA keeps the dependence on e_u, e_v), E = the eye, L = Cl = Ol = 0,
+//     alpha = 1, ncomps = 3, the scene's named spaces, light_admit = 0;
+//   - after eval_range, a light that writes L (illuminate / solar) is directional:
+//     L is negated into the surface's convention (surface to light) and its
+//     admission is the state's light_admit (slrt/abi.h), the or of the weights of
+//     its illuminate / solar statements:
+//       surely 1 (range lo > 1/2): the light is present over the whole cell;
+//       surely 0 (range hi < 1/2): it reaches no point of the cell and is dropped
+//         (as point mode drops it at a point it does not reach, CompiledShader.h);
+//       undecided: the light reaches some points of the cell and not others. Its
+//         Cl is then the emitted blend of the lit Cl and the Cl before illuminate
+//         (0), which contains the lit Cl wherever the light is admitted.
+//   - a light that does not write L is ambient; RSL's ambient() is uniform, so the
+//     ABI requires its Cl to be a single point: a cell where it is not gets the
+//     whole real line as its colour range (sound, and visible as unbounded).
+//
+// A light of undecided admission is handled by the host, so the surface's code need
+// not know about admission (its illuminance loops and diffuse/specular/phong are
+// arbitrary functions of L and Cl): the surface is evaluated once with and once
+// without the light and the colour ranges are joined (evalOverLights). With M
+// undecided lights that is 2^M evaluations; above MaxUndecidedLights the cell's
+// colour range is the whole real line.
+//
+// Limitation: a light shader with several illuminate / solar statements delivers,
+// in point mode, the L and Cl of the last statement that admits the point; over an
+// area L is that of the last statement that may admit, which need not contain the
+// L of a point admitted only by an earlier one. The example lights have one
+// statement each.
+//
+// Compiled AA lights use no slots beyond e_u and e_v (slc --aa-slots=none): the
+// surface shader gives slots 2..K-1 to values of its own, and a light's outputs
+// holding those slots would correlate with them wrongly (DESIGN 11).
+//
+//===----------------------------------------------------------------------===//
+
+#ifndef SLC_SAMPLER_RANGELIGHT_H
+#define SLC_SAMPLER_RANGELIGHT_H
+
+#include "sampler/Scene.h"
+#include "sampler/ShaderLoader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace slc::sampler {
+
+/// A light shader module compiled in a range mode, with its parameters.
+class RangeLight {
+public:
+  /// Checks that \p Module is an IA or AA light shader with a range entry point.
+  static llvm::Expected<std::shared_ptr<const RangeLight>>
+  create(std::shared_ptr<const ShaderModule> Module, ParamBlock Params);
+
+  const slrt_shader_desc &desc() const { return Module->desc(); }
+  std::string name() const { return desc().name; }
+  const ParamBlock &params() const { return Params; }
+  /// Whether the shader writes L (illuminate / solar): otherwise it is ambient.
+  bool directional() const { return (desc().globals_written >> SLRT_G_L) & 1u; }
+  /// The arithmetic of the module, spelled as the sampler's policies' Name ("ia",
+  /// "aa4", "am4", "aaf", ...).
+  std::string arithName() const { return arithNameOf(desc()); }
+  /// The same for any descriptor.
+  static std::string arithNameOf(const slrt_shader_desc &D);
+
+private:
+  RangeLight(std::shared_ptr<const ShaderModule> M, ParamBlock P)
+      : Module(std::move(M)), Params(std::move(P)) {}
+  std::shared_ptr<const ShaderModule> Module;
+  ParamBlock Params;
+};
+
+/// The loader options for compiling a light shader in the arithmetic of a surface
+/// whose descriptor is \p Surface (mode, AA policy, K; no extra slots), starting
+/// from \p Base (include paths, cache, slc binary).
+LoaderOptions rangeLightLoaderOptions(const LoaderOptions &Base,
+                                      const slrt_shader_desc &Surface);
+
+/// Loads the light shader \p Path as a scene light (Kind::Shader) with the
+/// parameter assignments \p Assignments ("name=value"): its point build
+/// (PointCompiledLight) when \p RangeSurface is null, else its build in the
+/// arithmetic of the range surface whose descriptor that is (RangeLight), and also
+/// the point build when \p AlsoPoint. \p Sc must have its surface and eye set.
+/// Errors name the light and the arithmetic (slc's diagnostics go to stderr).
+llvm::Expected<LightSpec> loadCompiledLight(const std::string &Path,
+                                            const std::vector<std::string> &Assignments,
+                                            const LoaderOptions &Base, const Scene &Sc,
+                                            const slrt_shader_desc *RangeSurface,
+                                            bool AlsoPoint = false);
+
+/// Why the scene's lights cannot light a range surface of arithmetic \p ArithName
+/// ("" when they can): a compiled light without a range build, or one built in
+/// another arithmetic.
+std::string rangeLightError(const Scene &Sc, const std::string &ArithName);
+
+/// Most lights of undecided admission per cell (2^this surface evaluations).
+constexpr unsigned MaxUndecidedLights = 4;
+
+/// The lights of one cell in range ABI form: those present over the whole cell,
+/// and those of undecided admission.
+template <class Types> struct CellLights {
+  std::vector<typename Types::Light> Sure, Maybe;
+  /// The cell's colour cannot be bounded (non-point ambient Cl, too many
+  /// undecided lights).
+  bool Unbounded = false;
+};
+
+namespace detail {
+template <class A, class Triple> Triple tripleOf(const Vec3T<A> &V) {
+  Triple T;
+  T.x = V.X;
+  T.y = V.Y;
+  T.z = V.Z;
+  return T;
+}
+template <class A, class Triple> Triple constantTriple(double X, double Y, double Z) {
+  return tripleOf<A, Triple>(Vec3T<A>::constant(X, Y, Z));
+}
+template <class A, class Triple> bool isSinglePoint(const Triple &T) {
+  slrt_interval R[3] = {A::range(T.x), A::range(T.y), A::range(T.z)};
+  for (const slrt_interval &I : R)
+    if (!(I.lo == I.hi))
+      return false;
+  return true;
+}
+inline slrt_interval hullKeepingNaN(slrt_interval A, slrt_interval B) {
+  if (std::isnan(A.lo) || std::isnan(A.hi) || std::isnan(B.lo) || std::isnan(B.hi))
+    return {std::numeric_limits<double>::quiet_NaN(),
+            std::numeric_limits<double>::quiet_NaN()};
+  return {std::fmin(A.lo, B.lo), std::fmax(A.hi, B.hi)};
+}
+} // namespace detail
+
+/// Adds the compiled light \p Light seen from the surface points \p Ps (range state
+/// type State of arithmetic A) to \p Out, as described at the top of this file.
+template <class A, class Types>
+void addRangeLight(const RangeLight &Light, const typename Types::Triple &Ps,
+                   const Scene &Sc, const std::vector<slrt_space> &Spaces,
+                   CellLights<Types> &Out) {
+  using Triple = typename Types::Triple;
+  typename Types::State St;
+  std::memset(&St, 0, sizeof(St));
+  Triple Zero = detail::constantTriple<A, Triple>(0, 0, 0);
+  St.g.P = St.g.N = St.g.Ng = St.g.I = St.g.dPdu = St.g.dPdv = Zero;
+  St.g.Cs = St.g.Os = St.g.Ci = St.g.Oi = St.g.L = St.g.Cl = St.g.Ol = Zero;
+  St.g.s = St.g.t = St.g.u = St.g.v = A::constant(0.0);
+  St.g.Ps = Ps;
+  St.g.E = detail::constantTriple<A, Triple>(Sc.Eye.x, Sc.Eye.y, Sc.Eye.z);
+  St.g.alpha = A::constant(1.0);
+  St.g.ncomps = 3.0;
+  St.spaces = Spaces.data();
+  St.num_spaces = int(Spaces.size());
+  St.near_clip = 0.1;
+  St.far_clip = 1000.0;
+  St.light_admit = A::constant(0.0);
+  const ParamBlock &P = Light.params();
+  thread_local std::vector<std::max_align_t> Block;
+  Block.resize(P.size() / sizeof(std::max_align_t) + 1);
+  std::memcpy(Block.data(), P.data(), P.size());
+  Light.desc().eval_range(&St, Block.data());
+  typename Types::Light L;
+  std::memset(&L, 0, sizeof(L));
+  L.Cl = St.g.Cl;
+  L.category = nullptr;
+  if (!Light.directional()) {
+    L.L = Zero;
+    L.isAmbient = 1;
+    if (!detail::isSinglePoint<A>(L.Cl))
+      Out.Unbounded = true;
+    Out.Sure.push_back(L);
+    return;
+  }
+  // Inside the light shader L points from the light to the surface.
+  L.L.x = A::neg(St.g.L.x);
+  L.L.y = A::neg(St.g.L.y);
+  L.L.z = A::neg(St.g.L.z);
+  L.isAmbient = 0;
+  slrt_interval W = A::range(St.light_admit);
+  if (W.hi < 0.5)
+    return; // reaches no point of the cell
+  if (W.lo > 0.5)
+    Out.Sure.push_back(L);
+  else
+    Out.Maybe.push_back(L);
+}
+
+/// The scene's lights seen from the surface points \p Ps in arithmetic A: the
+/// built-in ones by evaluateBuiltinLight, the compiled ones by addRangeLight.
+template <class A, class Types>
+CellLights<Types> gatherCellLights(const Scene &Sc, const Vec3T<A> &Ps,
+                                   const std::vector<slrt_space> &Spaces) {
+  using Triple = typename Types::Triple;
+  CellLights<Types> Out;
+  Triple PsT = detail::tripleOf<A, Triple>(Ps);
+  for (const LightSpec &L : Sc.Lights) {
+    if (L.LightKind == LightSpec::Kind::Shader) {
+      if (!L.Range) { // refused by rangeLightError before any cell is evaluated
+        Out.Unbounded = true;
+        continue;
+      }
+      addRangeLight<A, Types>(*L.Range, PsT, Sc, Spaces, Out);
+      continue;
+    }
+    LightSampleT<A> LS = evaluateBuiltinLight<A>(L, Ps);
+    typename Types::Light B;
+    std::memset(&B, 0, sizeof(B));
+    B.L = detail::tripleOf<A, Triple>(LS.L);
+    B.Cl = detail::tripleOf<A, Triple>(LS.Cl);
+    B.isAmbient = LS.IsAmbient;
+    B.category = nullptr;
+    Out.Sure.push_back(B);
+  }
+  if (Out.Maybe.size() > MaxUndecidedLights)
+    Out.Unbounded = true;
+  return Out;
+}
+
+/// Runs the surface entry \p Eval on the state \p Base (globals, spaces, clipping
+/// planes filled; lights are set here) once per subset of the undecided lights, on
+/// a private copy of \p Params each time, and returns the joined Ci and Oi ranges
+/// (Outputs: a struct with std::array<slrt_interval, 3> Ci, Oi). The cell's
+/// loop-cap count is the largest of the evaluations' (it counts areas).
+template <class A, class Types, class Outputs>
+Outputs evalOverLights(const typename Types::State &Base, const CellLights<Types> &L,
+                       void (*Eval)(void *, void *), const ParamBlock &Params,
+                       unsigned long &LoopCapHits) {
+  Outputs R;
+  if (L.Unbounded) {
+    double Inf = std::numeric_limits<double>::infinity();
+    for (int I = 0; I < 3; ++I)
+      R.Ci[I] = R.Oi[I] = {-Inf, Inf};
+    return R;
+  }
+  thread_local std::vector<std::max_align_t> Block;
+  std::vector<typename Types::Light> Lights;
+  unsigned Subsets = 1u << L.Maybe.size();
+  for (unsigned Mask = 0; Mask < Subsets; ++Mask) {
+    Lights = L.Sure;
+    for (size_t I = 0; I < L.Maybe.size(); ++I)
+      if (Mask & (1u << I))
+        Lights.push_back(L.Maybe[I]);
+    typename Types::State St = Base;
+    St.lights = Lights.data();
+    St.num_lights = int(Lights.size());
+    Block.resize(Params.size() / sizeof(std::max_align_t) + 1);
+    std::memcpy(Block.data(), Params.data(), Params.size());
+    Eval(&St, Block.data());
+    LoopCapHits = std::max<unsigned long>(LoopCapHits, St.loop_cap_hits);
+    for (int I = 0; I < 3; ++I) {
+      slrt_interval Ci = A::range(I == 0 ? St.g.Ci.x : I == 1 ? St.g.Ci.y : St.g.Ci.z);
+      slrt_interval Oi = A::range(I == 0 ? St.g.Oi.x : I == 1 ? St.g.Oi.y : St.g.Oi.z);
+      R.Ci[I] = Mask ? detail::hullKeepingNaN(R.Ci[I], Ci) : Ci;
+      R.Oi[I] = Mask ? detail::hullKeepingNaN(R.Oi[I], Oi) : Oi;
+    }
+  }
+  return R;
+}
+
+} // namespace slc::sampler
+
+#endif // SLC_SAMPLER_RANGELIGHT_H

@@ -1,0 +1,250 @@
+//===- RangeLightTest.cpp - compiled light shaders in IA and AA runs -------===//
+//
+// Compiled light shaders (examples/pointlight.sl, distantlight.sl, spotlight.sl,
+// ambientlight.sl) lighting range surfaces (sampler/RangeLight.h):
+//   - per cell a spotlight whose cone edge crosses the sphere is surely present,
+//     surely absent or undecided, and the point build agrees with the decided
+//     cases at random points of the cell;
+//   - soundness (sampler/Soundness.h, checkLitSoundness): plastic and matte lit by
+//     each example light, alone and together, in IA and AA (the default mixed
+//     policy; the bounded and full policies for the spotlight): the point build's
+//     Ci and Oi at the corners and 64 random points of 200 random cells lie in the
+//     range build's ranges. Zero violations, no tolerance;
+//   - a light that slc cannot build in the surface's arithmetic is a clear error,
+//     and so is a scene whose compiled light has no range build.
+//
+//===----------------------------------------------------------------------===//
+
+#include "sampler/Soundness.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+
+using namespace slc::sampler;
+
+namespace {
+
+std::string example(const std::string &Name) {
+  return std::string(SLC_SAMPLER_EXAMPLES) + "/" + Name + ".sl";
+}
+
+LoaderOptions baseOptions() {
+  LoaderOptions L;
+  L.IncludeDirs = {std::string(SLC_SAMPLER_EXAMPLES) + "/include"};
+  // The soundness test's cache: the same C text is built once for both tests.
+  L.CacheDir = ::testing::TempDir() + "slc-soundness-cache";
+  return L;
+}
+
+// The lights of the tests: aimed at the unit sphere from (-4, -4, 2) as the
+// default light is; the narrow spotlight, at (-2, -2, 1) (the sphere's half
+// angle seen from there is asin(1/3) = 0.34 rad), has its cone edge (0.3 rad)
+// across the sphere.
+const CompiledLightFile PointLight{example("pointlight"), {"intensity=25", "from=-4,-4,2"}};
+const CompiledLightFile DistantLight{example("distantlight"),
+                                     {"intensity=1", "from=-4,-4,2", "to=0,0,0"}};
+const CompiledLightFile WideSpot{example("spotlight"),
+                                 {"intensity=25", "from=-4,-4,2", "to=0,0,0"}};
+const CompiledLightFile NarrowSpot{example("spotlight"),
+                                   {"intensity=4", "from=-2,-2,1", "to=0,0,0",
+                                    "coneangle=0.3", "conedeltaangle=0.05"}};
+const CompiledLightFile AmbientLight{example("ambientlight"), {"intensity=0.3"}};
+
+TEST(RangeLights, SpotlightAdmissionPerCell) {
+  Scene Sc = Scene::defaults();
+  Sc.Lights.clear();
+  // Any IA surface descriptor fixes the arithmetic; matte's IA build.
+  LoaderOptions IA = baseOptions();
+  IA.Mode = "ia";
+  auto Surface = ShaderModule::load(example("matte"), IA);
+  ASSERT_TRUE(bool(Surface)) << llvm::toString(Surface.takeError());
+  auto L = loadCompiledLight(NarrowSpot.Path, NarrowSpot.Assignments, baseOptions(), Sc,
+                             &(*Surface)->desc(), /*AlsoPoint=*/true);
+  ASSERT_TRUE(bool(L)) << llvm::toString(L.takeError());
+  ASSERT_TRUE(L->Shader && L->Range);
+  EXPECT_EQ(L->Range->arithName(), "ia");
+  EXPECT_TRUE(L->Range->directional());
+  Sc.Lights = {*L};
+  using Types = RangeAbiTypes<IntervalArith>;
+  std::vector<slrt_space> Spaces = toAbiSpaces(Sc.spaces());
+  std::mt19937_64 Rng(7);
+  std::uniform_real_distribution<double> E(-1.0, 1.0);
+  unsigned Sure = 0, Maybe = 0, Absent = 0, LitPoints = 0;
+  const unsigned N = 128;
+  for (unsigned Y = 0; Y < N; ++Y)
+    for (unsigned X = 0; X < N; ++X) {
+      Cell C{(X + 0.5) / N, (Y + 0.5) / N, 0.5 / N, 0.5 / N};
+      SurfaceGlobals<IntervalArith> G =
+          evaluateSurface<IntervalArith>(Sc.Surf, C, 1.0 / N, 1.0 / N);
+      CellLights<Types> CL = gatherCellLights<IntervalArith, Types>(Sc, G.P, Spaces);
+      ASSERT_FALSE(CL.Unbounded);
+      ASSERT_LE(CL.Sure.size() + CL.Maybe.size(), 1u);
+      bool IsSure = CL.Sure.size() == 1, IsMaybe = CL.Maybe.size() == 1;
+      Sure += IsSure;
+      Maybe += IsMaybe;
+      Absent += !IsSure && !IsMaybe;
+      // The point build at random points of the cell: reaches them all when the
+      // cell is surely admitted, none when it is surely not.
+      for (int K = 0; K < 16; ++K) {
+        double U = C.U0 + C.HU * E(Rng), V = C.V0 + C.HV * E(Rng);
+        SurfaceGlobals<PointArith> P =
+            evaluateSurface<PointArith>(Sc.Surf, {U, V, 0, 0}, 1.0 / N, 1.0 / N);
+        auto Lights = pointLights(Sc, {P.P.X, P.P.Y, P.P.Z});
+        if (IsSure)
+          EXPECT_EQ(Lights.size(), 1u) << "cell " << X << "," << Y;
+        if (!IsSure && !IsMaybe)
+          EXPECT_EQ(Lights.size(), 0u) << "cell " << X << "," << Y;
+        LitPoints += Lights.size() == 1 && Lights[0].Cl.x > 0;
+      }
+    }
+  std::printf("narrow spotlight over %u cells: %u surely lit, %u undecided, %u unlit; "
+              "%u lit point samples\n",
+              N * N, Sure, Maybe, Absent, LitPoints);
+  EXPECT_GT(Sure, 0u);
+  EXPECT_GT(Maybe, 0u);
+  EXPECT_GT(Absent, 0u);
+  EXPECT_GT(LitPoints, 0u);
+}
+
+struct LitCase {
+  std::string Surface, Label, Mode, AAPolicy;
+  std::vector<CompiledLightFile> Lights;
+  bool WithBuiltinLight = false;
+};
+
+[[maybe_unused]] void PrintTo(const LitCase &C, std::ostream *OS) {
+  *OS << C.Surface << " + " << C.Label << " --mode=" << C.Mode
+      << (C.AAPolicy.empty() ? "" : " --aa-policy=" + C.AAPolicy);
+}
+
+std::vector<LitCase> litCases() {
+  std::vector<LitCase> Cases;
+  std::vector<std::pair<std::string, std::vector<CompiledLightFile>>> Sets = {
+      {"pointlight", {PointLight}},
+      {"distantlight", {DistantLight}},
+      {"spotlight", {WideSpot}},
+      {"narrow spotlight", {NarrowSpot}},
+      {"ambientlight", {AmbientLight}},
+  };
+  for (const char *Surface : {"plastic", "matte"})
+    for (const auto &[Label, Lights] : Sets)
+      for (const char *Mode : {"ia", "aa"})
+        Cases.push_back({Surface, Label, Mode, "", Lights});
+  // All four together with a built-in point light, and the other AA policies.
+  std::vector<CompiledLightFile> All = {PointLight, DistantLight, NarrowSpot,
+                                        AmbientLight};
+  for (const char *Mode : {"ia", "aa"})
+    Cases.push_back({"plastic", "all four + built-in point", Mode, "", All, true});
+  for (const char *Policy : {"bounded", "full"})
+    Cases.push_back({"plastic", "narrow spotlight", "aa", Policy, {NarrowSpot}});
+  return Cases;
+}
+
+class LitSoundness : public ::testing::TestWithParam<LitCase> {};
+
+TEST_P(LitSoundness, PointValuesInsideRanges) {
+  const LitCase &C = GetParam();
+  Scene Sc = Scene::defaults();
+  if (!C.WithBuiltinLight)
+    Sc.Lights.clear();
+  LoaderOptions Base = baseOptions();
+  Base.AAPolicy = C.AAPolicy;
+  SoundnessOptions Opts;
+  Opts.Cells = 200;
+  auto R = checkLitSoundness(example(C.Surface), C.Mode, Sc, C.Lights, Base, Opts);
+  ASSERT_TRUE(bool(R)) << llvm::toString(R.takeError());
+  std::printf("lit soundness %-8s + %-26s %-2s %-7s: %llu cells, %llu point values, "
+              "%llu violations, %llu NaN point values, %llu unbounded cells, mean Ci "
+              "width %.4g\n",
+              C.Surface.c_str(), C.Label.c_str(), C.Mode.c_str(),
+              C.AAPolicy.empty() ? "default" : C.AAPolicy.c_str(),
+              (unsigned long long)R->Cells, (unsigned long long)R->PointValues,
+              (unsigned long long)R->Violations, (unsigned long long)R->NaNPointValues,
+              (unsigned long long)R->UnboundedCells, R->MeanCiWidth);
+  for (const std::string &E : R->Examples)
+    std::printf("  violation: %s\n", E.c_str());
+  EXPECT_EQ(R->Cells, 200u);
+  EXPECT_EQ(R->PointValues, 200u * 68 * 6);
+  EXPECT_EQ(R->Violations, 0u);
+  // The check is about lit values: most cells are bounded.
+  EXPECT_LT(R->UnboundedCells, R->Cells / 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(ExampleLights, LitSoundness, ::testing::ValuesIn(litCases()),
+                         [](const ::testing::TestParamInfo<LitCase> &I) {
+                           std::string N = I.param.Surface + "_" + I.param.Label + "_" +
+                                           I.param.Mode + I.param.AAPolicy;
+                           for (char &Ch : N)
+                             if (!std::isalnum(static_cast<unsigned char>(Ch)))
+                               Ch = '_';
+                           return N;
+                         });
+
+TEST(RangeLights, LightThatDoesNotBuildInTheRangeModeIsAClearError) {
+  Scene Sc = Scene::defaults();
+  for (const char *Mode : {"ia", "aa"}) {
+    LoaderOptions O = baseOptions();
+    O.Mode = Mode;
+    auto Surface = ShaderModule::load(example("matte"), O);
+    ASSERT_TRUE(bool(Surface)) << llvm::toString(Surface.takeError());
+    std::string Bad = std::string(SLC_SAMPLER_TEST_INPUTS) + "/badrangelight.sl";
+    // The point build is fine ...
+    auto P = loadCompiledLight(Bad, {}, baseOptions(), Sc, nullptr);
+    EXPECT_TRUE(bool(P)) << llvm::toString(P.takeError());
+    // ... the range build is refused by slc, and the error says which and why.
+    testing::internal::CaptureStderr();
+    auto L = loadCompiledLight(Bad, {}, baseOptions(), Sc, &(*Surface)->desc());
+    std::string Diags = testing::internal::GetCapturedStderr();
+    ASSERT_FALSE(bool(L));
+    std::string Msg = llvm::toString(L.takeError());
+    EXPECT_NE(Msg.find("light shader '" + Bad + "' cannot be used in " +
+                       RangeLight::arithNameOf((*Surface)->desc())),
+              std::string::npos)
+        << Msg;
+    EXPECT_NE(Msg.find("did not compile"), std::string::npos) << Msg;
+    EXPECT_NE(Diags.find("badrangelight.sl:"), std::string::npos) << Diags;
+    EXPECT_NE(Diags.find("a varying light cone angle is not supported"),
+              std::string::npos)
+        << Diags;
+  }
+  // A surface (not a light) is refused as a light.
+  auto S = loadCompiledLight(example("matte"), {}, baseOptions(), Sc, nullptr);
+  ASSERT_FALSE(bool(S));
+  EXPECT_NE(llvm::toString(S.takeError()).find("is not a light shader"), std::string::npos);
+}
+
+TEST(RangeLights, RangeSurfaceRefusesLightsWithoutAMatchingBuild) {
+  Scene Sc = Scene::defaults();
+  LoaderOptions IA = baseOptions(), AA = baseOptions();
+  IA.Mode = "ia";
+  AA.Mode = "aa";
+  auto SurfIA = ShaderModule::load(example("matte"), IA);
+  auto SurfAA = ShaderModule::load(example("matte"), AA);
+  ASSERT_TRUE(bool(SurfIA)) << llvm::toString(SurfIA.takeError());
+  ASSERT_TRUE(bool(SurfAA)) << llvm::toString(SurfAA.takeError());
+  // A point-only compiled light.
+  auto P = loadCompiledLight(PointLight.Path, PointLight.Assignments, baseOptions(), Sc,
+                             nullptr);
+  ASSERT_TRUE(bool(P)) << llvm::toString(P.takeError());
+  Scene PointOnly = Sc;
+  PointOnly.Lights = {*P};
+  ParamBlock Params = (*SurfIA)->defaultParams();
+  auto R = makeRangeShader(**SurfIA, Params, PointOnly);
+  ASSERT_FALSE(bool(R));
+  EXPECT_NE(llvm::toString(R.takeError()).find("has no ia build"), std::string::npos);
+  // An IA light under an AA surface.
+  auto L = loadCompiledLight(PointLight.Path, PointLight.Assignments, baseOptions(), Sc,
+                             &(*SurfIA)->desc());
+  ASSERT_TRUE(bool(L)) << llvm::toString(L.takeError());
+  Scene Mixed = Sc;
+  Mixed.Lights = {*L};
+  ParamBlock AAParams = (*SurfAA)->defaultParams();
+  auto R2 = makeRangeShader(**SurfAA, AAParams, Mixed);
+  ASSERT_FALSE(bool(R2));
+  EXPECT_NE(llvm::toString(R2.takeError()).find("a light must use the surface's arithmetic"),
+            std::string::npos);
+}
+
+} // namespace
