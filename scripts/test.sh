@@ -4,4 +4,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
-ctest --preset default
+# CTest lists the skipped tests after its summary; repeat the summary line last so
+# the run ends with it.
+status=0
+ctest --preset default 2>&1 | tee build/ctest-last.log || status=$?
+grep -E '^[0-9]+% tests passed' build/ctest-last.log | tail -1 || true
+exit "$status"
