@@ -167,8 +167,22 @@ static void printSummary(const std::string &Shader, const SampleResult &R) {
               100 * S.ShareBelow5Percent, 100 * S.ShareBelow1Percent, S.MaxError);
 }
 
+/// The pass library's derivative and loop options (passes/) that slsample passes on
+/// to the in-process compiler: shown in --help beside slsample's own.
+static void showCompilerOptions() {
+  llvm::StringMap<cl::Option *> &Opts = cl::getRegisteredOptions();
+  for (const char *Name : {"deriv", "loop-cap"}) {
+    auto It = Opts.find(Name);
+    if (It == Opts.end())
+      continue;
+    It->second->addCategory(Cat);
+    It->second->setHiddenFlag(cl::NotHidden);
+  }
+}
+
 int main(int Argc, char **Argv) {
   llvm::InitLLVM X(Argc, Argv);
+  showCompilerOptions();
   cl::HideUnrelatedOptions(Cat);
   cl::ParseCommandLineOptions(Argc, Argv,
                               "slsample: bake a shader over a surface with "
