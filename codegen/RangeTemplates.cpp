@@ -123,6 +123,9 @@ const Row RangeBuiltins[] = {
     {"noise.ff", "@noise1($0)"},
     {"noise.fff", "@noise2($0, $1)"},
     {"noise.fp", "@noise3($0)"},
+    // --deriv=ad's noise rule (passes/DerivativeExpansionAD.cpp), not user builtins
+    {"noisegrad.ff", "@noise1_grad($0)"},
+    {"noisegrad.vp", "@noise3_grad($0)"},
     {"noise.fpf", "@noise4($0, $1)"},
     {"pnoise.fff", "@pnoise1($0, $=1)"},
     {"pnoise.fffff", "@pnoise2($0, $1, $=2, $=3)"},

@@ -55,11 +55,11 @@
 // blend/select pass the chosen companion; comparisons and weights have derivative 0
 // almost everywhere) and per builtin (sin cos tan asin acos atan exp log sqrt
 // inversesqrt abs radians degrees pow min max clamp mix length distance
-// normalize; floor ceil
-// round step sign cellnoise: 0). Inputs: u, v seed 1/0, P seeds dPdu/dPdv, other
+// normalize, noise of a float or a point through the runtime's gradient (the internal
+// calls noisegrad.ff / noisegrad.vp); floor ceil round step sign cellnoise: 0). Inputs: u, v seed 1/0, P seeds dPdu/dPdv, other
 // globals and parameters `input.du %x` / `input.dv %x` (supplied by the host; L,
 // Cl, Ol, set per light inside illuminance, have none: the fallback). A
-// builtin without a rule (noise, whose runtime has no gradient yet, and any other) is
+// builtin without a rule (vector-valued and periodic noise, and any other) is
 // the conservative fallback: its derivative is `unbounded` (the whole real line over
 // an area), with a warning naming it. Control flow: companions of if results and
 // loop-carried values are extra results / iteration arguments; the derivative is

@@ -392,6 +392,18 @@ private:
       Value *DDiff = castTo(B, add(B, fit(B, DX(0), X(0)->type()), neg(B, DX(1))));
       return B.div(B.dot(Diff, DDiff), Y);
     }
+    // noise(x)' = noisegrad(x) x', noise(p)' = dot(noisegrad(p), p') for the float
+    // noise of a float or a point (the runtime's enclosure of the noise polynomial's
+    // gradient; entire over a box wider than two lattice cells)
+    if (N == "noise" && Scalar && O.numOperands() == 1 && DX(0)) {
+      TypeKind K = X(0)->type().Kind;
+      if (K == TypeKind::Float)
+        return B.mul(callF(B, "noisegrad.ff", {X(0)}), DX(0));
+      if (K == TypeKind::Point) {
+        Value *G = B.call("noisegrad.vp", {X(0)}, Type(TypeKind::Vector));
+        return B.dot(G, castTo(B, DX(0)));
+      }
+    }
     if (N == "normalize" && O.numOperands() == 1 && DX(0)) { // (x' - y dot(y, x'))/|x|
       Value *Len = callF(B, "length.fv", {castTo(B, X(0))});
       return B.div(B.sub(DX(0), B.mul(Y, B.dot(Y, DX(0)))), Len);

@@ -1,7 +1,7 @@
 /* ExprKernels.c -- the benchmark expression x*x - x + sin(y)*x as emitted code runs it.
  *
  * Contract: slrt_bench_expr_MODE(x, y) returns the expression in that mode (double, IA,
- * AA bounded K = 2, 4, 8, AA full). This file is C99 and CMake compiles it with the
+ * AA bounded K = 2, 4, 8, AA full, AA mixed K = 2, 4). This file is C99 and CMake compiles it with the
  * flags sampler/ShaderLoader.cpp gives generated shaders (-O2 -ffp-contract=off
  * -fno-fast-math, and -fmath-errno, the C default, undoing the library's
  * -fno-math-errno), so the runtime calls inline (or not) into one function exactly as
@@ -20,6 +20,8 @@ slrt_aa2 slrt_bench_expr_aa2(slrt_aa2 x, slrt_aa2 y);
 slrt_aa4 slrt_bench_expr_aa4(slrt_aa4 x, slrt_aa4 y);
 slrt_aa8 slrt_bench_expr_aa8(slrt_aa8 x, slrt_aa8 y);
 slrt_aaf slrt_bench_expr_aaf(slrt_aaf x, slrt_aaf y);
+slrt_am2 slrt_bench_expr_am2(slrt_am2 x, slrt_am2 y);
+slrt_am4 slrt_bench_expr_am4(slrt_am4 x, slrt_am4 y);
 
 double slrt_bench_expr_double(double x, double y) { return x * x - x + sin(y) * x; }
 
@@ -43,3 +45,5 @@ SLRT_BENCH_EXPR_AA(aa2)
 SLRT_BENCH_EXPR_AA(aa4)
 SLRT_BENCH_EXPR_AA(aa8)
 SLRT_BENCH_EXPR_AA(aaf)
+SLRT_BENCH_EXPR_AA(am2)
+SLRT_BENCH_EXPR_AA(am4)

@@ -27,6 +27,8 @@ slrt_aa2 slrt_bench_expr_aa2(slrt_aa2 x, slrt_aa2 y);
 slrt_aa4 slrt_bench_expr_aa4(slrt_aa4 x, slrt_aa4 y);
 slrt_aa8 slrt_bench_expr_aa8(slrt_aa8 x, slrt_aa8 y);
 slrt_aaf slrt_bench_expr_aaf(slrt_aaf x, slrt_aaf y);
+slrt_am2 slrt_bench_expr_am2(slrt_am2 x, slrt_am2 y);
+slrt_am4 slrt_bench_expr_am4(slrt_am4 x, slrt_am4 y);
 }
 
 namespace {
@@ -69,7 +71,7 @@ struct IAMode {
   static double lead(T a) { return a.lo; }
 };
 
-#define SLRT_BENCH_AA_MODE(NAME, P)                                                      \
+#define SLRT_BENCH_AA_MODE(NAME, P, LEAD)                                                \
   struct NAME {                                                                          \
     using T = slrt_##P;                                                                  \
     static T input(double C, int Slot) { return slrt_##P##_input(C, HalfWidth, Slot); } \
@@ -84,12 +86,14 @@ struct IAMode {
     static T cos(T a) { return slrt_##P##_cos(a); }                                      \
     static T blendLt(T a, T b) { return slrt_##P##_blend(slrt_##P##_lt(a, b), a, b); }  \
     static T expr(T x, T y) { return slrt_bench_expr_##P(x, y); }                       \
-    static double lead(T a) { return a.c; }                                              \
+    static double lead(T a) { return a.LEAD; }                                           \
   };
-SLRT_BENCH_AA_MODE(AA2Mode, aa2)
-SLRT_BENCH_AA_MODE(AA4Mode, aa4)
-SLRT_BENCH_AA_MODE(AA8Mode, aa8)
-SLRT_BENCH_AA_MODE(AAFMode, aaf)
+SLRT_BENCH_AA_MODE(AA2Mode, aa2, c)
+SLRT_BENCH_AA_MODE(AA4Mode, aa4, c)
+SLRT_BENCH_AA_MODE(AA8Mode, aa8, c)
+SLRT_BENCH_AA_MODE(AAFMode, aaf, c)
+SLRT_BENCH_AA_MODE(AM2Mode, am2, f.c) /* mixed: form plus interval hull */
+SLRT_BENCH_AA_MODE(AM4Mode, am4, f.c)
 
 template <class M> struct Inputs {
   std::vector<typename M::T> X, Y;
@@ -142,7 +146,9 @@ template <class M, Op O> void benchOp(benchmark::State &State) {
   BENCHMARK(benchOp<AA2Mode, OP>)->Name(#OP "/aa2");                                     \
   BENCHMARK(benchOp<AA4Mode, OP>)->Name(#OP "/aa4");                                     \
   BENCHMARK(benchOp<AA8Mode, OP>)->Name(#OP "/aa8");                                     \
-  BENCHMARK(benchOp<AAFMode, OP>)->Name(#OP "/aaf");
+  BENCHMARK(benchOp<AAFMode, OP>)->Name(#OP "/aaf");                                     \
+  BENCHMARK(benchOp<AM2Mode, OP>)->Name(#OP "/am2");                                     \
+  BENCHMARK(benchOp<AM4Mode, OP>)->Name(#OP "/am4");
 
 SLRT_BENCH_ALL_MODES(Add)
 SLRT_BENCH_ALL_MODES(Mul)

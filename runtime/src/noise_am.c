@@ -85,3 +85,20 @@
 SLRT_NOISE_AM_DEFINE(slrt_am2, slrt_am2_3, slrt_am2_, slrt_aa2, slrt_aa2_3, slrt_aa2_, slrt_aa2_3_)
 SLRT_NOISE_AM_DEFINE(slrt_am4, slrt_am4_3, slrt_am4_, slrt_aa4, slrt_aa4_3, slrt_aa4_, slrt_aa4_3_)
 SLRT_NOISE_AM_DEFINE(slrt_am8, slrt_am8_3, slrt_am8_, slrt_aa8, slrt_aa8_3, slrt_aa8_, slrt_aa8_3_)
+
+/* --deriv=ad's noise derivatives for every affine type (bounded, full and mixed): the
+   interval enclosure over the operand's range, as a new form (from_interval). */
+#define SLRT_NOISE_GRAD_DEFINE(T, T3, P, P3)                                              \
+  T P##noise1_grad(T x) { return P##from_interval(slrt_ia_noise1_grad(P##range(x))); }    \
+  T3 P##noise3_grad(T3 p) {                                                               \
+    slrt_interval3 g = slrt_ia_noise3_grad(                                               \
+        slrt_ia3_make(P##range(p.x), P##range(p.y), P##range(p.z)));                      \
+    return P3##make(P##from_interval(g.x), P##from_interval(g.y), P##from_interval(g.z)); \
+  }
+SLRT_NOISE_GRAD_DEFINE(slrt_aa2, slrt_aa2_3, slrt_aa2_, slrt_aa2_3_)
+SLRT_NOISE_GRAD_DEFINE(slrt_aa4, slrt_aa4_3, slrt_aa4_, slrt_aa4_3_)
+SLRT_NOISE_GRAD_DEFINE(slrt_aa8, slrt_aa8_3, slrt_aa8_, slrt_aa8_3_)
+SLRT_NOISE_GRAD_DEFINE(slrt_aaf, slrt_aaf_3, slrt_aaf_, slrt_aaf_3_)
+SLRT_NOISE_GRAD_DEFINE(slrt_am2, slrt_am2_3, slrt_am2_, slrt_am2_3_)
+SLRT_NOISE_GRAD_DEFINE(slrt_am4, slrt_am4_3, slrt_am4_, slrt_am4_3_)
+SLRT_NOISE_GRAD_DEFINE(slrt_am8, slrt_am8_3, slrt_am8_, slrt_am8_3_)

@@ -325,3 +325,40 @@ slrt_interval slrt_ia_filterstep_box(slrt_interval edge, slrt_interval s, double
   return slrt_ia_make(slrt_max(0.0, slrt_min(r.lo, 1.0)),
                       slrt_max(0.0, slrt_min(r.hi, 1.0)));
 }
+
+/* ---- derivatives for --deriv=ad ------------------------------------------------ */
+
+/* The signed gradient over the box scaled by 1 / (2 B_dims) (the map is affine in
+   N: 0.5 + N / (2 B) never reaches its clamp since |N| < B); entire when the box
+   cannot be split into at most two cells per axis. */
+static int mappedGradient(int dims, const slrt_interval x[], slrt_interval g[]) {
+  int k;
+  slrt_interval twoB = slrt_ia_scale(slrt_ia_point(slrt_noise_bound(dims)), 2.0);
+  if (!slrt_ia_noise_gradient(dims, x, NULL, 0, g)) {
+    for (k = 0; k < dims; ++k)
+      g[k] = slrt_ia_entire();
+    return 0;
+  }
+  for (k = 0; k < dims; ++k)
+    g[k] = slrt_ia_div(g[k], twoB);
+  return 1;
+}
+
+slrt_interval slrt_ia_noise1_grad(slrt_interval x) {
+  slrt_interval g[1];
+  mappedGradient(1, &x, g);
+  return g[0];
+}
+
+slrt_interval3 slrt_ia_noise3_grad(slrt_interval3 p) {
+  slrt_interval a[3] = {p.x, p.y, p.z}, g[3];
+  mappedGradient(3, a, g);
+  return slrt_ia3_make(g[0], g[1], g[2]);
+}
+
+double slrt_noise1_grad(double x) { return slrt_ia_mid(slrt_ia_noise1_grad(slrt_ia_point(x))); }
+
+slrt_vec3 slrt_noise3_grad(slrt_vec3 p) {
+  slrt_interval3 g = slrt_ia_noise3_grad(slrt_ia3_point(p.x, p.y, p.z));
+  return slrt_v3(slrt_ia_mid(g.x), slrt_ia_mid(g.y), slrt_ia_mid(g.z));
+}

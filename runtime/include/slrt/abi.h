@@ -371,6 +371,8 @@ static inline slrt_interval3 slrt_ia3_const(double x, double y, double z) {
 #define slrt_aa_spline_v3 SLRT_AA_SEL(spline_v3)
 #define slrt_aa_spline_v3v SLRT_AA_SEL(spline_v3v)
 #define slrt_aa_noise1 SLRT_AA_SEL(noise1)
+#define slrt_aa_noise1_grad SLRT_AA_SEL(noise1_grad)
+#define slrt_aa_noise3_grad SLRT_AA_SEL(noise3_grad)
 #define slrt_aa_noise2 SLRT_AA_SEL(noise2)
 #define slrt_aa_noise3 SLRT_AA_SEL(noise3)
 #define slrt_aa_noise4 SLRT_AA_SEL(noise4)

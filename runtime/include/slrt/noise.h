@@ -97,6 +97,12 @@ double slrt_noise_cell_poly(int dims, const double t[], const double grad[][4],
                             const double scalar[]);
 /** RSL's mapped value 0.5 + N / (2 B_dims). */
 double slrt_noise_map(int dims, double signedNoise);
+/** The derivative of noise(x) (float of float) and the gradient of noise(p) (float
+ *  of point) at a point, for --deriv=ad: the midpoint of the interval gradient of the
+ *  noise polynomial over the degenerate box {x} (noise_ia.c), divided by 2 B_dims --
+ *  the exact derivative up to rounding. */
+double slrt_noise1_grad(double x);
+slrt_vec3 slrt_noise3_grad(slrt_vec3 p);
 
 #ifdef __cplusplus
 }

@@ -72,7 +72,11 @@ slrt_lin slrt_noise_weight_lin(double x0, double a, double b);
   T P##cellnoise2(T x, T y);                                                             \
   T P##cellnoise3(T3 p);                                                                 \
   T P##cellnoise4(T3 p, T t);                                                            \
-  T3 P##vcellnoise3(T3 p);
+  T3 P##vcellnoise3(T3 p);                                                               \
+  /** --deriv=ad: noise1's derivative, noise3's gradient (the interval enclosure    \
+   *  over the operand's range, slrt_ia_noise1_grad / _noise3_grad). */              \
+  T P##noise1_grad(T x);                                                                 \
+  T3 P##noise3_grad(T3 p);
 
 SLRT_NOISE_AA_DECLARE(slrt_aa2, slrt_aa2_3, slrt_aa2_)
 SLRT_NOISE_AA_DECLARE(slrt_aa4, slrt_aa4_3, slrt_aa4_)

@@ -38,6 +38,11 @@ int slrt_ia_noise_gradient(int dims, const slrt_interval x[], const double perio
                            int channel, slrt_interval g[]);
 
 slrt_interval slrt_ia_noise1(slrt_interval x);
+/** Enclosures of noise1's derivative and noise3's gradient over a box (the mapped
+ *  noise: the signed gradient / (2 B_dims)); the entire line when the box spans more
+ *  than two lattice cells along an axis (--deriv=ad's rule for noise). */
+slrt_interval slrt_ia_noise1_grad(slrt_interval x);
+slrt_interval3 slrt_ia_noise3_grad(slrt_interval3 p);
 slrt_interval slrt_ia_noise2(slrt_interval x, slrt_interval y);
 slrt_interval slrt_ia_noise3(slrt_interval3 p);
 slrt_interval slrt_ia_noise4(slrt_interval3 p, slrt_interval t);

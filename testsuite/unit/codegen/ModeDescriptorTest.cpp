@@ -29,8 +29,9 @@ TEST(PointMode, EveryCalledBuiltinHasATemplate) {
 
 TEST(PointMode, TemplatesOnlyNameKnownBuiltins) {
   // A template row whose key no overload mangles to is dead (a typo in a key).
+  // (plus the internal calls --deriv=ad's noise rule emits, not user builtins)
   std::set<std::string> Known = {"texture.f", "texture.c", "environment.f",
-                                 "environment.c"};
+                                 "environment.c", "noisegrad.ff", "noisegrad.vp"};
   for (const BuiltinOverload &O : BuiltinTable::get().all())
     Known.insert(mangleBuiltin(O));
   for (const auto &Row : codegen::pointMode().BuiltinTemplates)

@@ -29,8 +29,9 @@ bool needsRangeOp(llvm::StringRef Key) {
 }
 
 std::set<std::string> knownBuiltins() {
+  // (plus the internal calls --deriv=ad's noise rule emits, not user builtins)
   std::set<std::string> Known = {"texture.f", "texture.c", "environment.f",
-                                 "environment.c"};
+                                 "environment.c", "noisegrad.ff", "noisegrad.vp"};
   for (const BuiltinOverload &O : BuiltinTable::get().all())
     Known.insert(mangleBuiltin(O));
   return Known;

@@ -4,5 +4,5 @@ slc_add_unittest(slrt_point_tests
   SOURCES PointMathTest.cpp SplineShadingTest.cpp
   LIBS slrt)
 slc_add_unittest(slrt_noise_tests
-  SOURCES NoisePointTest.cpp NoiseRangeTest.cpp NoiseEntryPointTest.cpp
+  SOURCES NoisePointTest.cpp NoiseRangeTest.cpp NoiseEntryPointTest.cpp NoiseGradientTest.cpp
   LIBS slrt)
