@@ -94,11 +94,20 @@ static inline SLRT_AMK_T SLRT_AMK(divc)(SLRT_AMK_T a, double k) {
   return SLRT_AMK(make_)(SLRT_AMB(divc)(a.f, k), slrt_ia_div(a.h, slrt_ia_point(k)));
 }
 /** a * b: the bounded product of the forms, the interval product of the hulls (an
- *  exact 0 times anything is 0 in both). The hulls rather than the mixed ranges:
+ *  exact 0 times anything is 0 in both; an exact product of two point hulls is that
+ *  point). The hulls rather than the mixed ranges:
  *  measured on wood, 1 % wider on average and one range query per operand cheaper. */
 static inline SLRT_AMK_T SLRT_AMK(mul)(SLRT_AMK_T a, SLRT_AMK_T b) {
   if ((a.h.lo == 0.0 && a.h.hi == 0.0) || (b.h.lo == 0.0 && b.h.hi == 0.0))
     return SLRT_AMK(const)(0.0);
+  /* Two exactly known values (point hulls) whose product is a double: the exact
+     point. fma gives the exact residual a b - p when p is normal and not near
+     underflow (|p| >= 2^-900), so a zero residual means p = a b exactly. */
+  if (a.h.lo == a.h.hi && b.h.lo == b.h.hi) {
+    double p = a.h.lo * b.h.lo;
+    if (fabs(p) >= 0x1p-900 && fabs(p) <= DBL_MAX && fma(a.h.lo, b.h.lo, -p) == 0.0)
+      return SLRT_AMK(const)(p);
+  }
   return SLRT_AMK(make_)(SLRT_AMB(mul)(a.f, b.f), slrt_ia_mul(a.h, b.h));
 }
 /** A linear approximation applied to the form; the hull comes from the caller's hook

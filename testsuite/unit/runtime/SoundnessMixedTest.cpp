@@ -235,3 +235,22 @@ INSTANTIATE_TEST_SUITE_P(Runtime, MixedSoundness, ::testing::ValuesIn(functionTa
                          caseName);
 
 } // namespace
+
+namespace {
+// Two exactly known values multiply to the exact point when the product is a double
+// (1 x 1, 0.5 x 3), and to an enclosure of width > 0 when it is not (0.1 x 0.1,
+// whose product rounds): the fma residual decides, never a guess.
+TEST(MixedExactProducts, PointHullsGiveTheExactPoint) {
+  slrt_interval R = slrt_am4_range(slrt_am4_mul(slrt_am4_const(1.0), slrt_am4_const(1.0)));
+  EXPECT_EQ(R.lo, 1.0);
+  EXPECT_EQ(R.hi, 1.0);
+  R = slrt_am4_range(slrt_am4_mul(slrt_am4_const(0.5), slrt_am4_const(3.0)));
+  EXPECT_EQ(R.lo, 1.5);
+  EXPECT_EQ(R.hi, 1.5);
+  R = slrt_am4_range(slrt_am4_mul(slrt_am4_const(0.1), slrt_am4_const(0.1)));
+  EXPECT_LT(R.lo, R.hi);
+  Big T(0.1), Sq;
+  mpfr_sqr(P(Sq), P(T), MPFR_RNDN);
+  EXPECT_TRUE(inside(Sq, R.lo, R.hi));
+}
+} // namespace
