@@ -409,14 +409,12 @@ static inline slrt_interval slrt_ia_eq(slrt_interval x, slrt_interval y) {
   return slrt_ia_make(0.0, 1.0);
 }
 /** 1 - w; exact for the usual weights 0, 1/2, 1 (and any w in [1/2, 2]), widened one
- *  ulp outward where the subtraction rounded. */
+ *  ulp outward where the subtraction rounded (an infinite end stays infinite). */
 static inline slrt_interval slrt_ia_not(slrt_interval w) {
   double lo = 1.0 - w.hi, hi = 1.0 - w.lo;
   slrt_interval r;
-  r.lo = slrt_two_sum_err(1.0, -w.hi, lo) == 0.0 ? lo : slrt_dn(lo);
-  r.hi = slrt_two_sum_err(1.0, -w.lo, hi) == 0.0 ? hi : slrt_up(hi);
-  if (!(w.lo > -SLRT_INF && w.hi < SLRT_INF))
-    return slrt_ia_make(-w.hi < -SLRT_INF ? -SLRT_INF : 1.0 - w.hi, 1.0 - w.lo);
+  r.lo = !(fabs(lo) < SLRT_INF) || slrt_two_sum_err(1.0, -w.hi, lo) == 0.0 ? lo : slrt_dn(lo);
+  r.hi = !(fabs(hi) < SLRT_INF) || slrt_two_sum_err(1.0, -w.lo, hi) == 0.0 ? hi : slrt_up(hi);
   return r;
 }
 static inline slrt_interval slrt_ia_ne(slrt_interval x, slrt_interval y) {

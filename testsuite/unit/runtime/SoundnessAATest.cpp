@@ -3,6 +3,7 @@
 // symbols, may carry an error radius, and are evaluated at corners and random points
 // of the symbol box. The check is on the form itself, not only its hull: at the
 // sampled symbol values e, |f(x(e)) - (z0 + sum z_i e_i)| <= r (+ |fresh coefficients|).
+#include "FormSupport.h"
 #include "FunctionTable.h"
 
 #include <gtest/gtest.h>
@@ -14,8 +15,6 @@ using namespace slrt_test;
 
 namespace {
 
-constexpr int MaxSyms = 3;
-
 /// An input form: c + sum coef_j e_j + r t (t an independent unknown).
 struct InputSpec {
   double C, Coef[MaxSyms], R;
@@ -23,14 +22,7 @@ struct InputSpec {
 
 template <class T> T build(const InputSpec &S, int M);
 template <class T> T buildBounded(const InputSpec &S, int M) {
-  T Z;
-  Z.c = S.C;
-  for (double &X : Z.x)
-    X = 0.0;
-  for (int J = 0; J < M; ++J)
-    Z.x[J] = S.Coef[J];
-  Z.r = S.R;
-  return Z;
+  return buildBoundedForm<T>(S.C, S.Coef, S.R, M);
 }
 template <> slrt_aa2 build<slrt_aa2>(const InputSpec &S, int M) { return buildBounded<slrt_aa2>(S, M); }
 template <> slrt_aa4 build<slrt_aa4>(const InputSpec &S, int M) { return buildBounded<slrt_aa4>(S, M); }
@@ -48,14 +40,7 @@ template <> slrt_aaf build<slrt_aaf>(const InputSpec &S, int M) {
 
 /// |Truth - (z0 + sum z_i e_i)| <= allowed, computed exactly in MPFR.
 template <class T> bool encloses(const T &Z, const double *E, const Big &Truth) {
-  Big V(Z.c), Slack(Z.r), Tmp;
-  for (int J = 0; J < static_cast<int>(sizeof(Z.x) / sizeof(Z.x[0])); ++J) {
-    Big X(Z.x[J]);
-    mpfr_mul_d(P(Tmp), P(X), J < MaxSyms ? E[J] : 0.0, MPFR_RNDN);
-    mpfr_add(P(V), P(V), P(Tmp), MPFR_RNDN);
-  }
-  mpfr_sub(P(V), P(Truth), P(V), MPFR_RNDN);
-  return !(Z.r != Z.r) && mpfr_cmpabs(P(V), P(Slack)) <= 0;
+  return boundedFormEncloses(Z, E, Truth);
 }
 template <> bool encloses<slrt_aaf>(const slrt_aaf &Z, const double *E, const Big &Truth) {
   Big V(Z.c), Slack(Z.r), Tmp;

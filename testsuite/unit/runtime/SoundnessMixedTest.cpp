@@ -11,6 +11,7 @@
 // Default: 3000-10000 cases per function and K; 10^6 with SLC_FULL_TESTS=1.
 // A second property: the mixed range is never wider than interval arithmetic over
 // the same operand ranges.
+#include "FormSupport.h"
 #include "FunctionTable.h"
 
 #include <gtest/gtest.h>
@@ -24,22 +25,13 @@ using namespace slrt_test;
 
 namespace {
 
-constexpr int MaxSyms = 3;
-
 /// An input form: c + sum coef_j e_j + r t, with hull [HLo, HHi].
 struct MixedSpec {
   double C, Coef[MaxSyms], R, HLo, HHi;
 };
 
 template <class B> B buildForm(const MixedSpec &S, int M) {
-  B Z;
-  Z.c = S.C;
-  for (double &X : Z.x)
-    X = 0.0;
-  for (int J = 0; J < M; ++J)
-    Z.x[J] = S.Coef[J];
-  Z.r = S.R;
-  return Z;
+  return buildBoundedForm<B>(S.C, S.Coef, S.R, M);
 }
 
 /// The value of an input at symbols E and error unknown T, exactly.
@@ -54,18 +46,6 @@ Big inputValue(const MixedSpec &S, int M, const double *E, double T) {
   mpfr_mul_d(P(Tmp), P(Rr), T, MPFR_RNDN);
   mpfr_add(P(V), P(V), P(Tmp), MPFR_RNDN);
   return V;
-}
-
-/// |Truth - (z0 + sum z_i e_i)| <= r for the bounded form, exactly.
-template <class B> bool formEncloses(const B &Z, const double *E, const Big &Truth) {
-  Big V(Z.c), Slack(Z.r), Tmp;
-  for (int J = 0; J < static_cast<int>(sizeof(Z.x) / sizeof(Z.x[0])); ++J) {
-    Big X(Z.x[J]);
-    mpfr_mul_d(P(Tmp), P(X), J < MaxSyms ? E[J] : 0.0, MPFR_RNDN);
-    mpfr_add(P(V), P(V), P(Tmp), MPFR_RNDN);
-  }
-  mpfr_sub(P(V), P(Truth), P(V), MPFR_RNDN);
-  return !(Z.r != Z.r) && mpfr_cmpabs(P(V), P(Slack)) <= 0;
 }
 
 /// A random input form; its hull is the whole range of the form, or (60 %) a random
@@ -145,7 +125,7 @@ void runMixed(const FnCase &F, T (*Fn)(const T *), B (*Form)(T), T (*FromForm)(B
       if (!Kept || !F.Ref(Truth, Args))
         continue;
       ++Checked;
-      bool InRange = inside(Truth, H.lo, H.hi), InForm = formEncloses(Zf, E, Truth);
+      bool InRange = inside(Truth, H.lo, H.hi), InForm = boundedFormEncloses(Zf, E, Truth);
       if ((!InRange || !InForm) && Violations++ < 5)
         First << "\n  " << Mode << " " << F.Name << (InRange ? "" : " outside range")
               << (InForm ? "" : " outside form") << ": x0 = " << S[0].C << " hull ["
