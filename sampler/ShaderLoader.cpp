@@ -94,9 +94,45 @@ static std::string runtimeFingerprint(const std::string &Include,
   return Memo[Key] = llvm::toHex(Digest, true);
 }
 
-static std::vector<std::string> clangFlags(const std::string &Include) {
-  return {"-std=c99",       "-O2",         "-fPIC", "-shared", "-ffp-contract=off",
-          "-fno-fast-math", "-I" + Include};
+std::string hostTargetCpuFlag() {
+  // The levels in order of preference, kept in step with SLRT_BENCH_HOST_LEVELS in
+  // bench/runtime/CMakeLists.txt. x86-64-v4 (AVX-512) is left out: bench_runtime's
+  // Expr/* measured no consistent gain over v3 (docs/sampler.md), and AVX-512 can
+  // lower the clock on some CPUs. __builtin_cpu_supports takes level names from
+  // clang 16 and GCC 12.
+#if defined(__x86_64__) &&                                                             \
+    ((defined(__clang__) && __clang_major__ >= 16) ||                                  \
+     (!defined(__clang__) && defined(__GNUC__) && __GNUC__ >= 12))
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("x86-64-v3"))
+    return "-march=x86-64-v3";
+  if (__builtin_cpu_supports("x86-64-v2"))
+    return "-march=x86-64-v2";
+#endif
+  return "";
+}
+
+llvm::Expected<std::vector<std::string>> targetCpuFlags(llvm::StringRef Level) {
+  if (Level == "generic")
+    return std::vector<std::string>{};
+  if (Level == "host") {
+    static const std::string Host = hostTargetCpuFlag();
+    if (Host.empty())
+      return std::vector<std::string>{};
+    return std::vector<std::string>{Host};
+  }
+  return makeError("unknown target CPU level '" + Level + "' (expected host or generic)");
+}
+
+/// The clang flags for the emitted C; every one of them goes into the cache key.
+static std::vector<std::string> clangFlags(const std::string &Include,
+                                           const std::vector<std::string> &Target) {
+  std::vector<std::string> F = {"-std=c99",          "-O2",
+                                "-fPIC",             "-shared",
+                                "-ffp-contract=off", "-fno-fast-math"};
+  F.insert(F.end(), Target.begin(), Target.end());
+  F.push_back("-I" + Include);
+  return F;
 }
 
 /// Runs Program with Args; stderr goes to \p ErrFile when given. Returns the exit
@@ -132,11 +168,17 @@ buildSharedObject(llvm::StringRef CText, const LoaderOptions &Opts, bool &FromCa
   std::string Include = orDefault(Opts.RuntimeInclude, SLC_SAMPLER_RUNTIME_INCLUDE);
   std::string Lib = orDefault(Opts.RuntimeLibrary, SLC_SAMPLER_RUNTIME_LIBRARY);
   std::string CacheDir = orDefault(Opts.CacheDir, defaultCacheDir().c_str());
+  auto Target = targetCpuFlags(Opts.TargetCpu);
+  if (!Target)
+    return Target.takeError();
+  const std::vector<std::string> Flags = clangFlags(Include, *Target);
   llvm::SHA256 H;
   H.update(CText);
   H.update(Clang);
-  for (const std::string &F : clangFlags(Include))
+  for (const std::string &F : Flags) {
     H.update(F);
+    H.update(llvm::StringRef("\0", 1)); // "-a" "-b" and "-a-b" differ
+  }
   H.update(runtimeFingerprint(Include, Lib));
   auto Digest = H.final();
   std::string Key = llvm::toHex(Digest, true).substr(0, 32);
@@ -158,7 +200,7 @@ buildSharedObject(llvm::StringRef CText, const LoaderOptions &Opts, bool &FromCa
       return makeError("cannot write '" + Src + "': " + EC.message());
     OS << CText;
   }
-  std::vector<std::string> Args = clangFlags(Include);
+  std::vector<std::string> Args = Flags;
   Args.insert(Args.end(), {Src, Lib, "-lm", "-o", std::string(Partial)});
   auto RC = run(Clang, Args, llvm::StringRef(Log));
   std::string ClangOutput;
@@ -261,6 +303,8 @@ static llvm::Error checkDescriptor(const slrt_shader_desc &D, const std::string 
 
 llvm::Expected<std::unique_ptr<ShaderModule>>
 ShaderModule::load(const std::string &Path, const LoaderOptions &Opts) {
+  if (auto Target = targetCpuFlags(Opts.TargetCpu); !Target)
+    return Target.takeError();
   if (!llvm::sys::fs::exists(Path))
     return makeError("no such file: '" + Path + "'");
   llvm::StringRef Ext = llvm::sys::path::extension(Path);

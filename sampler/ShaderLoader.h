@@ -14,9 +14,17 @@
 // different build of slc.
 //
 // The C is compiled with clang-19 -std=c99 -O2 -fPIC -shared -ffp-contract=off
-// -fno-fast-math -I <runtime/include>, linked with libslrt.a (built with
-// position-independent code). The cache key hashes the C text, the compiler, the
-// flags, every runtime header and libslrt.a, so a rebuilt runtime invalidates it.
+// -fno-fast-math [-march=LEVEL] -I <runtime/include>, linked with libslrt.a (built
+// with position-independent code). Shaders run where they are compiled, so by default
+// (LoaderOptions::TargetCpu "host") they use the running CPU's instruction set: on
+// x86-64 the highest of -march=x86-64-v3 / x86-64-v2 it supports (hostTargetCpuFlag;
+// no flag on other hosts); "generic" adds no -march. -ffp-contract=off stays: FMA
+// instructions may be used for the runtime's explicit fma() calls, never to fuse a
+// multiply and an add, so values do not depend on the setting (ShaderLoaderTest
+// checks point and range outputs are identical in both). The cache key
+// hashes the C text, the compiler, the flags (the -march level included: a cache
+// shared by different machines never hands one the other's instructions), every
+// runtime header and libslrt.a, so a rebuilt runtime invalidates it.
 // Cache directory: $SLC_CACHE_DIR, else $XDG_CACHE_HOME/slc, else ~/.cache/slc.
 //
 // Parameters (`-p name=value`): the parameter block is the C struct the shader
@@ -67,6 +75,9 @@ struct LoaderOptions {
   std::vector<std::string> IncludeDirs, Defines;
   /// clang for the emitted C; empty: the one slc was configured with.
   std::string ClangPath;
+  /// Instruction set of the compiled C: "host" (the running CPU's level,
+  /// hostTargetCpuFlag) or "generic" (no -march); anything else is an error.
+  std::string TargetCpu = "host";
   /// Runtime headers and library; empty: the ones of this build.
   std::string RuntimeInclude, RuntimeLibrary;
   /// Cache directory; empty: the default described above.
@@ -129,6 +140,15 @@ private:
 
 /// The default cache directory.
 std::string defaultCacheDir();
+
+/// The -march flag LoaderOptions::TargetCpu "host" adds on this machine:
+/// "-march=x86-64-v3" or "-march=x86-64-v2", the highest the running CPU supports;
+/// "" when neither, on a non-x86-64 host, or when this compiler cannot ask the CPU.
+std::string hostTargetCpuFlag();
+
+/// The clang flags of a target CPU level ("host" or "generic"); an error naming the
+/// accepted values for anything else.
+llvm::Expected<std::vector<std::string>> targetCpuFlags(llvm::StringRef Level);
 
 /// Compiles C text to a cached shared object; returns its path. \p FromCache tells
 /// whether it was already there. Compiler errors are returned with clang's output.

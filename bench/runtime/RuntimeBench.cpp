@@ -10,6 +10,10 @@
 //   Expr/MODE       throughput: independent inputs, the result only kept;
 //   ExprChain/MODE  latency: the next input's index depends on the result (a compare
 //                   that is always false), so evaluations cannot overlap.
+// Both come twice: MODE is ExprKernels.c with the shader flags alone (the loader's
+// "generic" target), MODE@host the same file built with the -march level the loader's
+// default "host" target picks (bench/runtime/CMakeLists.txt; the level is in the
+// context as host_level, empty when none). Compare each with double of its own build.
 // Ratios to double and to IA are what docs/runtime-math.md reports.
 #include "slrt/affine.h"
 #include "slrt/interval.h"
@@ -20,15 +24,22 @@
 #include <type_traits>
 #include <vector>
 
+#ifndef SLRT_BENCH_HOST_LEVEL
+#define SLRT_BENCH_HOST_LEVEL ""
+#endif
+
+#define SLRT_BENCH_DECLARE_EXPR(SUFFIX)                                                  \
+  double slrt_bench_expr_double##SUFFIX(double x, double y);                             \
+  slrt_interval slrt_bench_expr_ia##SUFFIX(slrt_interval x, slrt_interval y);            \
+  slrt_aa2 slrt_bench_expr_aa2##SUFFIX(slrt_aa2 x, slrt_aa2 y);                          \
+  slrt_aa4 slrt_bench_expr_aa4##SUFFIX(slrt_aa4 x, slrt_aa4 y);                          \
+  slrt_aa8 slrt_bench_expr_aa8##SUFFIX(slrt_aa8 x, slrt_aa8 y);                          \
+  slrt_aaf slrt_bench_expr_aaf##SUFFIX(slrt_aaf x, slrt_aaf y);                          \
+  slrt_am2 slrt_bench_expr_am2##SUFFIX(slrt_am2 x, slrt_am2 y);                          \
+  slrt_am4 slrt_bench_expr_am4##SUFFIX(slrt_am4 x, slrt_am4 y);
 extern "C" {
-double slrt_bench_expr_double(double x, double y);
-slrt_interval slrt_bench_expr_ia(slrt_interval x, slrt_interval y);
-slrt_aa2 slrt_bench_expr_aa2(slrt_aa2 x, slrt_aa2 y);
-slrt_aa4 slrt_bench_expr_aa4(slrt_aa4 x, slrt_aa4 y);
-slrt_aa8 slrt_bench_expr_aa8(slrt_aa8 x, slrt_aa8 y);
-slrt_aaf slrt_bench_expr_aaf(slrt_aaf x, slrt_aaf y);
-slrt_am2 slrt_bench_expr_am2(slrt_am2 x, slrt_am2 y);
-slrt_am4 slrt_bench_expr_am4(slrt_am4 x, slrt_am4 y);
+SLRT_BENCH_DECLARE_EXPR()
+SLRT_BENCH_DECLARE_EXPR(_host)
 }
 
 namespace {
@@ -51,6 +62,7 @@ struct DoubleMode {
   static T cos(T a) { return std::cos(a); }
   static T blendLt(T a, T b) { return a < b ? a : b; }
   static T expr(T x, T y) { return slrt_bench_expr_double(x, y); }
+  static T exprHost(T x, T y) { return slrt_bench_expr_double_host(x, y); }
   static double lead(T a) { return a; }
 };
 
@@ -68,6 +80,7 @@ struct IAMode {
   static T cos(T a) { return slrt_ia_cos(a); }
   static T blendLt(T a, T b) { return slrt_ia_blend(slrt_ia_lt(a, b), a, b); }
   static T expr(T x, T y) { return slrt_bench_expr_ia(x, y); }
+  static T exprHost(T x, T y) { return slrt_bench_expr_ia_host(x, y); }
   static double lead(T a) { return a.lo; }
 };
 
@@ -86,6 +99,7 @@ struct IAMode {
     static T cos(T a) { return slrt_##P##_cos(a); }                                      \
     static T blendLt(T a, T b) { return slrt_##P##_blend(slrt_##P##_lt(a, b), a, b); }  \
     static T expr(T x, T y) { return slrt_bench_expr_##P(x, y); }                       \
+    static T exprHost(T x, T y) { return slrt_bench_expr_##P##_host(x, y); }            \
     static double lead(T a) { return a.LEAD; }                                           \
   };
 SLRT_BENCH_AA_MODE(AA2Mode, aa2, c)
@@ -105,7 +119,11 @@ template <class M> struct Inputs {
   }
 };
 
-enum Op { Add, Mul, Div, Sqrt, Exp, Log, Sin, Cos, CmpBlend, Expr, ExprChain };
+/// ExprHost and ExprChainHost: Expr and ExprChain with the host build of ExprKernels.c.
+enum Op {
+  Add, Mul, Div, Sqrt, Exp, Log, Sin, Cos, CmpBlend,
+  Expr, ExprChain, ExprHost, ExprChainHost
+};
 
 template <class M, Op O> typename M::T apply(const typename M::T &X, const typename M::T &Y) {
   switch (O) {
@@ -120,6 +138,8 @@ template <class M, Op O> typename M::T apply(const typename M::T &X, const typen
   case CmpBlend: return M::blendLt(X, Y);
   case Expr:
   case ExprChain: return M::expr(X, Y);
+  case ExprHost:
+  case ExprChainHost: return M::exprHost(X, Y);
   }
   return X;
 }
@@ -132,7 +152,8 @@ template <class M, Op O> void benchOp(benchmark::State &State) {
       slrt_aaf_reset(SLRT_AAF_FIRST_FRESH);
     typename M::T R = apply<M, O>(In.X[I], In.Y[I]);
     benchmark::DoNotOptimize(R);
-    if constexpr (O == ExprChain) // never true, but the next load waits for R
+    // ExprChain: never true, but the next load waits for R.
+    if constexpr (O == ExprChain || O == ExprChainHost)
       I = (I + 1 + (M::lead(R) != M::lead(R))) & (NumInputs - 1);
     else
       I = (I + 1) & (NumInputs - 1);
@@ -140,15 +161,17 @@ template <class M, Op O> void benchOp(benchmark::State &State) {
   State.SetItemsProcessed(State.iterations());
 }
 
-#define SLRT_BENCH_ALL_MODES(OP)                                                         \
-  BENCHMARK(benchOp<DoubleMode, OP>)->Name(#OP "/double");                               \
-  BENCHMARK(benchOp<IAMode, OP>)->Name(#OP "/ia");                                       \
-  BENCHMARK(benchOp<AA2Mode, OP>)->Name(#OP "/aa2");                                     \
-  BENCHMARK(benchOp<AA4Mode, OP>)->Name(#OP "/aa4");                                     \
-  BENCHMARK(benchOp<AA8Mode, OP>)->Name(#OP "/aa8");                                     \
-  BENCHMARK(benchOp<AAFMode, OP>)->Name(#OP "/aaf");                                     \
-  BENCHMARK(benchOp<AM2Mode, OP>)->Name(#OP "/am2");                                     \
-  BENCHMARK(benchOp<AM4Mode, OP>)->Name(#OP "/am4");
+/// Benchmarks NAME/MODE SUFFIX of operation OP in every mode.
+#define SLRT_BENCH_ALL_MODES_AS(OP, NAME, SUFFIX)                                        \
+  BENCHMARK(benchOp<DoubleMode, OP>)->Name(NAME "/double" SUFFIX);                       \
+  BENCHMARK(benchOp<IAMode, OP>)->Name(NAME "/ia" SUFFIX);                               \
+  BENCHMARK(benchOp<AA2Mode, OP>)->Name(NAME "/aa2" SUFFIX);                             \
+  BENCHMARK(benchOp<AA4Mode, OP>)->Name(NAME "/aa4" SUFFIX);                             \
+  BENCHMARK(benchOp<AA8Mode, OP>)->Name(NAME "/aa8" SUFFIX);                             \
+  BENCHMARK(benchOp<AAFMode, OP>)->Name(NAME "/aaf" SUFFIX);                             \
+  BENCHMARK(benchOp<AM2Mode, OP>)->Name(NAME "/am2" SUFFIX);                             \
+  BENCHMARK(benchOp<AM4Mode, OP>)->Name(NAME "/am4" SUFFIX);
+#define SLRT_BENCH_ALL_MODES(OP) SLRT_BENCH_ALL_MODES_AS(OP, #OP, "")
 
 SLRT_BENCH_ALL_MODES(Add)
 SLRT_BENCH_ALL_MODES(Mul)
@@ -160,8 +183,19 @@ SLRT_BENCH_ALL_MODES(Sin)
 SLRT_BENCH_ALL_MODES(Cos)
 SLRT_BENCH_ALL_MODES(CmpBlend)
 SLRT_BENCH_ALL_MODES(Expr)
+SLRT_BENCH_ALL_MODES_AS(ExprHost, "Expr", "@host")
 SLRT_BENCH_ALL_MODES(ExprChain)
+SLRT_BENCH_ALL_MODES_AS(ExprChainHost, "ExprChain", "@host")
 
 } // namespace
 
-BENCHMARK_MAIN();
+int main(int Argc, char **Argv) {
+  benchmark::AddCustomContext("host_level",
+                              SLRT_BENCH_HOST_LEVEL[0] ? SLRT_BENCH_HOST_LEVEL : "none");
+  benchmark::Initialize(&Argc, Argv);
+  if (benchmark::ReportUnrecognizedArguments(Argc, Argv))
+    return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -83,6 +83,11 @@ static cl::list<std::string> Defines("D", cl::Prefix,
                                      cl::value_desc("macro"), cl::cat(Cat));
 static cl::opt<std::string> CacheDir("cache-dir", cl::desc("Compiled shader cache"),
                                      cl::init(""), cl::cat(Cat));
+static cl::opt<std::string>
+    TargetCpu("target-cpu",
+              cl::desc("Instruction set of compiled shaders: host (the running CPU's "
+                       "x86-64 level, the default) or generic"),
+              cl::init("host"), cl::cat(Cat));
 static cl::opt<bool> Quiet("quiet", cl::desc("No progress bar or summary"), cl::cat(Cat));
 
 static int fail(const llvm::Twine &Msg) {
@@ -106,6 +111,7 @@ static LoaderOptions loaderOptions() {
   L.AASymbols = AASymbols;
   L.SlcPath = SlcPath;
   L.CacheDir = CacheDir;
+  L.TargetCpu = TargetCpu;
   L.IncludeDirs = IncludeDirs;
   L.Defines = Defines;
   for (const std::string &I : IncludeDirs)
@@ -189,6 +195,8 @@ int main(int Argc, char **Argv) {
                               "area samples\n");
   if (Mode != "point" && Mode != "ia" && Mode != "aa")
     return fail("unknown --mode '" + Mode + "' (point, ia or aa)");
+  if (TargetCpu != "host" && TargetCpu != "generic")
+    return fail("unknown --target-cpu '" + TargetCpu + "' (expected host or generic)");
   SamplerOptions Opts;
   if (!parseResolution(Res, Opts.Width, Opts.Height))
     return fail("bad --res '" + Res + "': expected WxH or N");

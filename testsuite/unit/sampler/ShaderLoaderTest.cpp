@@ -3,17 +3,22 @@
 // Uses the hand-written ABI shaders of testsuite/lit/slsample/Inputs (C in the
 // form slc emits): builds them into a private cache, checks the cache hit, the
 // parameter block (defaults, -p values, errors), the derivative streams, and that
-// a compiled point light gives the same light list as the built-in one.
+// a compiled point light gives the same light list as the built-in one. The target
+// CPU levels: "host" and "generic" have their own cache entries (when the host has a
+// level) and give bit-identical point and range outputs of example shaders, the
+// ranges containing the point values; an unknown level is an error.
 //
 //===----------------------------------------------------------------------===//
 
 #include "sampler/CompiledShader.h"
+#include "sampler/RangeShader.h"
 
 #include "llvm/Support/FileSystem.h"
 #include "llvm/Support/Path.h"
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstring>
 
 using namespace slc::sampler;
@@ -161,6 +166,150 @@ TEST_F(Loader, CompilesExampleShadersInProcess) {
   auto C = S.shadePoint(225.0 / 360.0, V, 0.01, 0.01);
   EXPECT_NEAR(C[0], 0.5, 1e-12);
   EXPECT_NEAR(C[1], 0.5, 1e-12);
+}
+
+TEST_F(Loader, TargetCpuLevelsHaveTheirOwnCacheEntries) {
+  LoaderOptions Host = Opts, Generic = Opts;
+  Host.TargetCpu = "host";
+  Generic.TargetCpu = "generic";
+  auto G = targetCpuFlags("generic");
+  ASSERT_TRUE(bool(G)) << llvm::toString(G.takeError());
+  EXPECT_TRUE(G->empty());
+  auto HF = targetCpuFlags("host");
+  ASSERT_TRUE(bool(HF)) << llvm::toString(HF.takeError());
+  std::string Flag = hostTargetCpuFlag();
+  std::vector<std::string> Expected;
+  if (!Flag.empty())
+    Expected.push_back(Flag);
+  EXPECT_EQ(*HF, Expected);
+#if defined(__x86_64__)
+  // Every x86-64 CPU the project runs on has SSE4.2 and POPCNT (x86-64-v2).
+  EXPECT_TRUE(Flag == "-march=x86-64-v3" || Flag == "-march=x86-64-v2") << Flag;
+#endif
+  auto A = ShaderModule::load(input("testmatte.c"), Host);
+  ASSERT_TRUE(bool(A)) << llvm::toString(A.takeError());
+  auto B = ShaderModule::load(input("testmatte.c"), Generic);
+  ASSERT_TRUE(bool(B)) << llvm::toString(B.takeError());
+  EXPECT_FALSE((*A)->fromCache());
+  if (Flag.empty()) {
+    // No level on this host: both settings are the same flags, one object.
+    EXPECT_TRUE((*B)->fromCache());
+    EXPECT_EQ((*A)->objectPath(), (*B)->objectPath());
+  } else {
+    EXPECT_FALSE((*B)->fromCache());
+    EXPECT_NE((*A)->objectPath(), (*B)->objectPath());
+  }
+  // The default is "host".
+  auto C = ShaderModule::load(input("testmatte.c"), Opts);
+  ASSERT_TRUE(bool(C)) << llvm::toString(C.takeError());
+  EXPECT_TRUE((*C)->fromCache());
+  EXPECT_EQ((*C)->objectPath(), (*A)->objectPath());
+}
+
+/// The bits of a double (identical values, NaN included, compare equal).
+uint64_t bitsOf(double X) {
+  uint64_t B;
+  std::memcpy(&B, &X, sizeof B);
+  return B;
+}
+
+TEST_F(Loader, HostAndGenericBuildsGiveIdenticalOutputs) {
+  // Without contraction, + - * / sqrt are correctly rounded whatever the instruction
+  // set, fma() is exact, and libm is the same library: the host build computes the
+  // same doubles as the generic one, lane by lane, in every mode.
+  Scene Sc = Scene::defaults();
+  auto Build = [&](const std::string &Sl, const char *Mode, const char *Target,
+                   const char *Policy = "") {
+    LoaderOptions O = Opts;
+    O.Mode = Mode;
+    O.AAPolicy = Policy;
+    O.TargetCpu = Target;
+    O.IncludeDirs = {std::string(SLC_SAMPLER_EXAMPLES) + "/include"};
+    auto M = ShaderModule::load(std::string(SLC_SAMPLER_EXAMPLES) + "/" + Sl, O);
+    EXPECT_TRUE(bool(M)) << Sl << " --mode=" << Mode << " --aa-policy=" << Policy
+                         << " --target-cpu=" << Target << ": "
+                         << llvm::toString(M.takeError());
+    return M ? std::move(*M) : nullptr;
+  };
+  // Dyadic cells (centre, half widths): corners and centre are exact doubles.
+  const Cell Cells[] = {{0.5, 0.5, 0.5, 0.5},
+                        {0.625, 0.5625, 0.0625, 0.03125},
+                        {0.1875, 0.8125, 0.015625, 0.015625},
+                        {0.71875, 0.28125, 0.0078125, 0.00390625}};
+  for (const char *Sl : {"matte.sl", "wood.sl"}) {
+    SCOPED_TRACE(Sl);
+    auto PH = Build(Sl, "point", "host"), PG = Build(Sl, "point", "generic");
+    ASSERT_TRUE(PH && PG);
+    ParamBlock PHP = PH->defaultParams(), PGP = PG->defaultParams();
+    PointCompiledShader PointHost(*PH, PHP, Sc), PointGeneric(*PG, PGP, Sc);
+    // IA, and AA with each policy (the mixed default, bounded K = 4, full forms).
+    struct RangeBuild {
+      const char *Mode, *Policy, *Arith;
+    };
+    const RangeBuild Builds[] = {{"ia", "", "ia"},
+                                 {"aa", "", "am4"},
+                                 {"aa", "bounded", "aa4"},
+                                 {"aa", "full", "aaf"}};
+    for (auto [Mode, Policy, Arith] : Builds) {
+      SCOPED_TRACE(std::string(Mode) + " " + Policy);
+      auto RH = Build(Sl, Mode, "host", Policy), RG = Build(Sl, Mode, "generic", Policy);
+      ASSERT_TRUE(RH && RG);
+      if (!hostTargetCpuFlag().empty())
+        EXPECT_NE(RH->objectPath(), RG->objectPath());
+      ParamBlock RHP = RH->defaultParams(), RGP = RG->defaultParams();
+      auto RangeHost = makeRangeShader(*RH, RHP, Sc);
+      ASSERT_TRUE(bool(RangeHost)) << llvm::toString(RangeHost.takeError());
+      auto RangeGeneric = makeRangeShader(*RG, RGP, Sc);
+      ASSERT_TRUE(bool(RangeGeneric)) << llvm::toString(RangeGeneric.takeError());
+      EXPECT_STREQ((*RangeHost)->arithName(), Arith);
+      EXPECT_STREQ((*RangeGeneric)->arithName(), Arith);
+      int Inside = 0;
+      for (const Cell &C : Cells) {
+        double Du = 2 * C.HU, Dv = 2 * C.HV;
+        SampleContext CtxH, CtxG;
+        RangeOutputs H = (*RangeHost)->evalCell(C, Du, Dv, CtxH);
+        RangeOutputs G = (*RangeGeneric)->evalCell(C, Du, Dv, CtxG);
+        EXPECT_EQ(CtxH.LoopCapHits, CtxG.LoopCapHits);
+        for (int K = 0; K < 3; ++K) {
+          EXPECT_EQ(bitsOf(H.Ci[K].lo), bitsOf(G.Ci[K].lo)) << "Ci lo " << K;
+          EXPECT_EQ(bitsOf(H.Ci[K].hi), bitsOf(G.Ci[K].hi)) << "Ci hi " << K;
+          EXPECT_EQ(bitsOf(H.Oi[K].lo), bitsOf(G.Oi[K].lo)) << "Oi lo " << K;
+          EXPECT_EQ(bitsOf(H.Oi[K].hi), bitsOf(G.Oi[K].hi)) << "Oi hi " << K;
+        }
+        for (double X : {-1.0, 0.0, 1.0})
+          for (double Y : {-1.0, 0.0, 1.0}) {
+            double U = C.U0 + X * C.HU, V = C.V0 + Y * C.HV;
+            PointOutputs A = PointHost.shadeOutputs(U, V, Du, Dv);
+            PointOutputs B = PointGeneric.shadeOutputs(U, V, Du, Dv);
+            for (int K = 0; K < 3; ++K) {
+              EXPECT_EQ(bitsOf(A.Ci[K]), bitsOf(B.Ci[K])) << "point Ci " << K;
+              EXPECT_EQ(bitsOf(A.Oi[K]), bitsOf(B.Oi[K])) << "point Oi " << K;
+              if (std::isnan(A.Ci[K]))
+                continue;
+              EXPECT_TRUE(H.Ci[K].lo <= A.Ci[K] && A.Ci[K] <= H.Ci[K].hi)
+                  << "Ci " << K << " = " << A.Ci[K] << " outside [" << H.Ci[K].lo << ", "
+                  << H.Ci[K].hi << "] at (" << U << ", " << V << ")";
+              EXPECT_TRUE(H.Oi[K].lo <= A.Oi[K] && A.Oi[K] <= H.Oi[K].hi) << "Oi " << K;
+              ++Inside;
+            }
+          }
+      }
+      EXPECT_GT(Inside, 0); // the containment check ran
+    }
+  }
+}
+
+TEST_F(Loader, UnknownTargetCpuIsAnError) {
+  LoaderOptions O = Opts;
+  O.TargetCpu = "native";
+  const char *Expected = "unknown target CPU level 'native' (expected host or generic)";
+  auto M = ShaderModule::load(input("testmatte.c"), O);
+  ASSERT_FALSE(bool(M));
+  EXPECT_EQ(llvm::toString(M.takeError()), Expected);
+  bool FromCache = false;
+  auto Obj = buildSharedObject("int x;", O, FromCache);
+  ASSERT_FALSE(bool(Obj));
+  EXPECT_EQ(llvm::toString(Obj.takeError()), Expected);
 }
 
 TEST_F(Loader, ErrorsNameTheProblem) {
