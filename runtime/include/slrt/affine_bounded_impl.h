@@ -30,6 +30,26 @@
 #define SLRT_AAK_MUL_INLINE
 #endif
 
+/* The K = 2 form as one 4-lane vector [c, x0, x1, r] (GCC/Clang vector extensions: one
+   AVX register with -march=x86-64-v3, two SSE2 registers on baseline x86-64). Every
+   lane operation is the IEEE operation of the scalar code; only the order of the short
+   nonnegative sums differs, which the (1 + 2^-49) factors cover for any order
+   (docs/runtime-math.md 4.1). SLRT_NO_VEC selects the scalar code. */
+#if !defined(SLRT_AA_VEC) && !defined(SLRT_NO_VEC) && (defined(__GNUC__) || defined(__clang__))
+#define SLRT_AA_VEC 1
+typedef double slrt_v4d __attribute__((vector_size(32), aligned(8)));
+typedef long long slrt_v4i __attribute__((vector_size(32), aligned(8)));
+/* (vectors are never passed by value: without AVX that changes the ABI) */
+/** The lanes of a K = 2 form, built from its fields: an operand in memory is then read
+ *  by loads no wider than the stores that wrote it (a 32-byte load that spans two
+ *  16-byte stores stalls store forwarding; the expression benchmark ran 1.8x slower). */
+#define SLRT_AA2_LANES(a) ((slrt_v4d){(a).c, (a).x[0], (a).x[1], (a).r})
+/** |v| lane-wise (clears the sign bits). */
+#define SLRT_V4D_ABS(v)                                                                  \
+  ((slrt_v4d)((slrt_v4i)(v) & (slrt_v4i){0x7fffffffffffffffLL, 0x7fffffffffffffffLL,    \
+                                         0x7fffffffffffffffLL, 0x7fffffffffffffffLL}))
+#endif
+
 /** A bounded affine form with SLRT_AAK_K symbol slots. */
 typedef struct SLRT_AAK_T {
   double c;
@@ -254,6 +274,40 @@ static inline SLRT_AAK_MUL_INLINE SLRT_AAK_T SLRT_AAK(mul)(SLRT_AAK_T a, SLRT_AA
   return SLRT_AAK(fin_r)(z);
 }
 
+#if SLRT_AAK_K == 2 && defined(SLRT_AA_VEC)
+/* K = 2 in lanes A = [a.c, a.x0, a.x1, a.r], U = |A| (likewise B, V). The same radius
+   as the scalar code, regrouped (docs/runtime-math.md 4.3):
+     |a.c| b.r + |b.c| a.r + (sa + a.r)(sb + b.r) - D/2
+   with G = |a.c| V + |b.c| U: G[3] = |a.c| b.r + |b.c| a.r, G[1] + G[2] = |a.c| sb +
+   |b.c| sa (the coefficients' rounding bound), and ua = U[1] + U[2] + U[3] = sa + a.r,
+   ub = sb + b.r. T = a.c B + b.c A holds the coefficients in lanes 1 and 2. */
+static inline SLRT_AAK_T SLRT_AAK(mul_lanes)(SLRT_AAK_T a, SLRT_AAK_T b) {
+  SLRT_AAK_T z;
+  slrt_v4d A = SLRT_AA2_LANES(a), B = SLRT_AA2_LANES(b), U, V, P, T, G;
+  double pc, diag, dabs, ua, ub, pq, quad, cmag;
+  U = SLRT_V4D_ABS(A);
+  V = SLRT_V4D_ABS(B);
+  ua = (U[1] + U[2]) + U[3];
+  ub = (V[1] + V[2]) + V[3];
+  /* is_zero(a), is_zero(b): a sum of nonnegative terms is 0 exactly when every term is */
+  if (SLRT_UNLIKELY(slrt_min(U[0] + ua, V[0] + ub) == 0.0))
+    return SLRT_AAK(const)(0.0);
+  P = A * B;
+  T = a.c * B + b.c * A;
+  G = U[0] * V + V[0] * U;
+  pc = P[0];
+  diag = P[1] + P[2];
+  dabs = fabs(P[1]) + fabs(P[2]);
+  T[0] = pc + 0.5 * diag;
+  cmag = fabs(pc) + 0.5 * dabs;
+  pq = ua * ub;
+  quad = pq - 0.5 * dabs + pq * 0x1p-48; /* >= ua ub - D/2: 13 u <= 32 u */
+  /* rounding: centre <= 2^-49 cmag, coefficients <= 2^-50 (|a.c| sb + |b.c| sa) */
+  T[3] = slrt_rad_up(G[3] + ((quad + cmag * 0x1p-49) + (G[1] + G[2]) * 0x1p-50));
+  memcpy(&z, &T, sizeof z); /* one vector store, as in add */
+  return SLRT_AAK(fin_r)(z);
+}
+#endif
 /** a / k for a scalar k (k = 0 gives the entire line). */
 static inline SLRT_AAK_T SLRT_AAK(divc)(SLRT_AAK_T a, double k) {
   SLRT_AAK_T z;

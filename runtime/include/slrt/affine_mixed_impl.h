@@ -93,6 +93,11 @@ static inline SLRT_AMK_T SLRT_AMK(scale)(SLRT_AMK_T a, double k) {
 static inline SLRT_AMK_T SLRT_AMK(divc)(SLRT_AMK_T a, double k) {
   return SLRT_AMK(make_)(SLRT_AMB(divc)(a.f, k), slrt_ia_div(a.h, slrt_ia_point(k)));
 }
+/* the bounded product the mixed product uses (affine.h may choose another
+   implementation of the same product) */
+#ifndef SLRT_AMB_MUL
+#define SLRT_AMB_MUL SLRT_AMB(mul)
+#endif
 /** a * b: the bounded product of the forms, the interval product of the hulls (an
  *  exact 0 times anything is 0 in both; an exact product of two point hulls is that
  *  point). The hulls rather than the mixed ranges:
@@ -108,7 +113,7 @@ static inline SLRT_AMK_T SLRT_AMK(mul)(SLRT_AMK_T a, SLRT_AMK_T b) {
     if (fabs(p) >= 0x1p-900 && fabs(p) <= DBL_MAX && fma(a.h.lo, b.h.lo, -p) == 0.0)
       return SLRT_AMK(const)(p);
   }
-  return SLRT_AMK(make_)(SLRT_AMB(mul)(a.f, b.f), slrt_ia_mul(a.h, b.h));
+  return SLRT_AMK(make_)(SLRT_AMB_MUL(a.f, b.f), slrt_ia_mul(a.h, b.h));
 }
 /** A linear approximation applied to the form; the hull comes from the caller's hook
  *  (alone, the result's range is the form's). */
@@ -150,6 +155,7 @@ static inline SLRT_AMK_T SLRT_AMK(fresh)(SLRT_AMK_T a, int slot) {
 #undef SLRT_AAK_MIXED
 #undef SLRT_AAK_T
 #undef SLRT_AAK
+#undef SLRT_AMB_MUL
 #undef SLRT_AAK_T3
 #undef SLRT_AAK3
 
