@@ -5,7 +5,7 @@
  * arithmetic: the corner functions f_v = d_v + g_v . (t - v) as sums of scaled
  * intervals, the weights s(t) = 3t^2 - 2t^3 by monotonicity (s is increasing on
  * [0, 1]), and each interpolation step a + w (b - a) by its exact range for
- * independent a, b and w in [0, 1] (see lerpRange). Pieces are joined. The
+ * independent a, b and w in [0, 1] (see slrt_ia_lerp01). Pieces are joined. The
  * derivation is in docs/noise.md, "Range evaluation".
  */
 #include "slrt/noise_ia.h"
@@ -21,15 +21,25 @@ static slrt_interval unitInterval(void) { return slrt_ia_make(0.0, 1.0); }
 
 /* The exact range of (1 - w) a + w b over a in A, b in B, w in W subset of [0, 1]:
  * for a fixed w it is nondecreasing in a and b, so the minimum is at (A.lo, B.lo)
- * and the maximum at (A.hi, B.hi); over w each is linear, enclosed by IA. */
-static slrt_interval lerpRange(slrt_interval a, slrt_interval b, slrt_interval w) {
-  slrt_interval lo = slrt_ia_add(
-      slrt_ia_point(a.lo),
-      slrt_noise_ia_mul(w, slrt_ia_sub(slrt_ia_point(b.lo), slrt_ia_point(a.lo))));
-  slrt_interval hi = slrt_ia_add(
-      slrt_ia_point(a.hi),
-      slrt_noise_ia_mul(w, slrt_ia_sub(slrt_ia_point(b.hi), slrt_ia_point(a.hi))));
-  return slrt_ia_make(lo.lo, hi.hi);
+ * and the maximum at (A.hi, B.hi); over w each is linear, so it is taken at the end s
+ * of W that the sign of B.lo - A.lo (B.hi - A.hi) selects (round to nearest keeps the
+ * sign of a difference, and gives 0 only for equal operands). With d = b - a,
+ * p = fl(s fl(d)) and v = fl(a + p):  |v - (a + s d)| <= u |v| (1 + u) + 2.0001 u |p|
+ * + 1.0001 eta  (u = 2^-53, eta = 2^-1075 for an underflowing product;
+ * docs/noise.md, "Range evaluation"). slrt_dn(v) takes off 2 u |v| + 2^-1022, and
+ * |p| 2^-51 = 4 u |p| the rest; the outer slrt_dn covers that subtraction's rounding.
+ * About fifteen flops where the interval formulation took some forty (the IA noise,
+ * the mixed noise's hull, was 40 % of eroded's AA time and this a fifth). Noise values
+ * are finite; a NaN from anything else gives the entire line. */
+slrt_interval slrt_ia_lerp01(slrt_interval a, slrt_interval b, slrt_interval w) {
+  double dl = b.lo - a.lo, dh = b.hi - a.hi;
+  double pl = (dl >= 0 ? w.lo : w.hi) * dl, ph = (dh >= 0 ? w.hi : w.lo) * dh;
+  slrt_interval r;
+  r.lo = slrt_dn(slrt_dn(a.lo + pl) - fabs(pl) * 0x1p-51);
+  r.hi = slrt_up(slrt_up(a.hi + ph) + fabs(ph) * 0x1p-51);
+  if (!(r.lo <= r.hi))
+    return slrt_ia_entire();
+  return r;
 }
 
 /* s(t) = 3t^2 - 2t^3 is increasing on [0, 1]. */
@@ -54,7 +64,7 @@ slrt_interval slrt_ia_noise_cell_poly(int dims, const slrt_interval t[],
   for (k = 0, stride = 1; k < dims; ++k, stride <<= 1) {
     slrt_interval w = weightRange(t[k]);
     for (v = 0; v < n; v += 2 * stride)
-      vals[v] = lerpRange(vals[v], vals[v + stride], w);
+      vals[v] = slrt_ia_lerp01(vals[v], vals[v + stride], w);
   }
   return vals[0];
 }
@@ -87,12 +97,12 @@ static void cellGradient(int dims, const slrt_interval t[], const double grad[][
     for (v = 0; v < n; v += 2 * stride) {
       int b = v + stride;
       for (k = 0; k < dims; ++k) {
-        slrt_interval d = lerpRange(der[v][k], der[b][k], w);
+        slrt_interval d = slrt_ia_lerp01(der[v][k], der[b][k], w);
         if (k == j)
           d = slrt_ia_add(d, slrt_noise_ia_mul(dw, slrt_ia_sub(vals[b], vals[v])));
         der[v][k] = d;
       }
-      vals[v] = lerpRange(vals[v], vals[b], w);
+      vals[v] = slrt_ia_lerp01(vals[v], vals[b], w);
     }
   }
   for (k = 0; k < dims; ++k)

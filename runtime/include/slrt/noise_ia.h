@@ -28,6 +28,10 @@ slrt_interval slrt_ia_noise_signed(int dims, const slrt_interval x[],
                                    const double period[], int channel);
 /** Enclosure of the mapped noise 0.5 + N / (2 B_dims), intersected with [0, 1]. */
 slrt_interval slrt_ia_noise_map(int dims, slrt_interval signedNoise);
+/** Enclosure of { (1 - s) a + s b : a in A, b in B, s in W } for W subset of [0, 1]
+ *  (the cell polynomial's interpolation step; the entire line for a NaN operand).
+ *  Exposed for tests. */
+slrt_interval slrt_ia_lerp01(slrt_interval A, slrt_interval B, slrt_interval W);
 /** Enclosure of a cell polynomial over t[k] subset of [0, 1] (one cell). */
 slrt_interval slrt_ia_noise_cell_poly(int dims, const slrt_interval t[],
                                       const double grad[][4], const double scalar[]);
