@@ -13,11 +13,14 @@
  *                         passes the interval extension of itself over its operands'
  *                         ranges, so the mixed types keep an interval hull no wider than
  *                         interval arithmetic's (docs/runtime-math.md section 6).
+ *   SLRT_AAK_OWN_HULL(a)  the interval the type tracks beside the form (mixed: a.h),
+ *                         used only inside H.
  */
 
 #ifndef SLRT_AAK_MIXED
 #define SLRT_AAK_CENTRE(a) ((a).c)
 #define SLRT_AAK_HULL(z, H) (z)
+#define SLRT_AAK_OWN_HULL(a) SLRT_AAK(range)(a)
 /** z widened by e >= 0 (an error of the computation that produced z). */
 static inline SLRT_AAK_T SLRT_AAK(widen)(SLRT_AAK_T z, double e) {
   z.r = slrt_rad_up(z.r + e);
@@ -258,7 +261,14 @@ static inline SLRT_AAK_T SLRT_AAK(smoothstep)(SLRT_AAK_T e0, SLRT_AAK_T e1,
     return SLRT_AAK(weight)(0, 0);
   t = SLRT_AAK(div)(SLRT_AAK(sub)(x, e0), SLRT_AAK(sub)(e1, e0));
   t = SLRT_AAK(clamp)(t, SLRT_AAK(const)(0.0), SLRT_AAK(const)(1.0));
-  return SLRT_AAK_HULL(SLRT_AAK(hermite)(t), slrt_ia_smoothstep(E0, E1, X));
+  /* IA over the mixed ranges, intersected with IA over the tracked hulls: the rounded
+     Hermite polynomial is not monotone to the last ulp (t^2 rounds up, 3 - 2t down),
+     so IA over the narrower ranges alone can end an ulp outside IA over the hulls */
+  return SLRT_AAK_HULL(SLRT_AAK(hermite)(t),
+                       slrt_ia_intersect(slrt_ia_smoothstep(E0, E1, X),
+                                         slrt_ia_smoothstep(SLRT_AAK_OWN_HULL(e0),
+                                                            SLRT_AAK_OWN_HULL(e1),
+                                                            SLRT_AAK_OWN_HULL(x))));
 }
 /** RSL mix(a, b, t) = a + t (b - a). */
 static inline SLRT_AAK_T SLRT_AAK(mix)(SLRT_AAK_T a, SLRT_AAK_T b, SLRT_AAK_T t) {
@@ -269,3 +279,4 @@ static inline SLRT_AAK_T SLRT_AAK(mix)(SLRT_AAK_T a, SLRT_AAK_T b, SLRT_AAK_T t)
 
 #undef SLRT_AAK_CENTRE
 #undef SLRT_AAK_HULL
+#undef SLRT_AAK_OWN_HULL

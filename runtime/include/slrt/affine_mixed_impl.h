@@ -146,6 +146,7 @@ static inline SLRT_AMK_T SLRT_AMK(fresh)(SLRT_AMK_T a, int slot) {
 #define SLRT_AAK_MIXED 1
 #define SLRT_AAK_CENTRE(a) ((a).f.c)
 #define SLRT_AAK_HULL(z, H) SLRT_AMK(with_hull)((z), (H))
+#define SLRT_AAK_OWN_HULL(a) ((a).h)
 #define SLRT_AAK_T SLRT_AMK_T
 #define SLRT_AAK(name) SLRT_AMK(name)
 #define SLRT_AAK_T3 SLRT_AMK_T3

@@ -6,6 +6,8 @@
 
 namespace slrt_test {
 
+double opaque(double V) { return V; }
+
 int caseCount(int Default) {
   const char *Full = std::getenv("SLC_FULL_TESTS");
   return (Full && std::string(Full) == "1") ? 1000000 : Default;

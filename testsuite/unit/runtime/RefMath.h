@@ -37,6 +37,13 @@ using RefFn = bool (*)(Big &R, const Big *Args);
 
 /// Number of cases per function: 10^6 with SLC_FULL_TESTS=1, else Default.
 int caseCount(int Default);
+/// \p V itself, from another translation unit: a constant argument the compiler
+/// cannot see. The table's constant exponents go through it, so that every mode's
+/// instance calls libm pow at run time: with a visible 0.5, clang turns pow(x, 0.5)
+/// into sqrt(x) (-fno-math-errno) in some inlined instances and not in others, and
+/// the two roundings (both within the libm allowance) made the exact "mixed never
+/// wider than IA" comparison differ by an ulp.
+double opaque(double V);
 
 /// Random ranges and points; Specials are the function's break points/singularities.
 class RangeGen {
