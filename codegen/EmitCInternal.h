@@ -80,6 +80,7 @@ public:
   void emitCall(const ir::Op &O);
   void emitStream(const ir::Op &O);
   void emitInputDeriv(const ir::Op &O);
+  void emitAtRead(const ir::Op &O, const ir::Op &Def, bool AtU);
   void voidUnmentioned(const ir::Op &O, const std::string &Text);
   void emitAggregate(const ir::Op &O);
   void emitTransform(const ir::Op &O);

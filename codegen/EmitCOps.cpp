@@ -563,18 +563,24 @@ void Emitter::emitStream(const ir::Op &O) {
   const ir::Op *Def = X->owner();
   if (!Def || Def->code() != OpCode::Global)
     return define(O.result(), name(X));
-  NeedsDerivs = true;
   ReadsStreams = true;
-  if (ReadsInputDerivs)
+  emitAtRead(O, *Def, O.code() == OpCode::StreamU);
+}
+
+/// Defines O's result as global Def read from st->at_du (AtU) or st->at_dv, where
+/// the host puts the dd streams or the ad derivatives, and records the read; the two
+/// kinds cannot share the fields.
+void Emitter::emitAtRead(const ir::Op &O, const ir::Op &Def, bool AtU) {
+  NeedsDerivs = true;
+  if (ReadsStreams && ReadsInputDerivs)
     return fail("the IR mixes divided-difference streams (stream.u/v) with input "
                 "derivatives (input.du/dv): at_du / at_dv can hold only one of them");
-  int Id = globalId(Def->symbol());
+  int Id = globalId(Def.symbol());
   if (Id >= 0)
     GlobalsShifted |= 1ul << Id;
-  std::string Field = std::string("st->") +
-                      (O.code() == OpCode::StreamU ? "at_du" : "at_dv") + "->" +
-                      Def->symbol();
-  define(O.result(), globalRead(Field, Def->symbol(), O.result()->type()));
+  std::string Field =
+      std::string("st->") + (AtU ? "at_du" : "at_dv") + "->" + Def.symbol();
+  define(O.result(), globalRead(Field, Def.symbol(), O.result()->type()));
 }
 
 /// -deriv=ad: the partial derivative d/du or d/dv of a global, which the host puts
@@ -591,18 +597,8 @@ void Emitter::emitInputDeriv(const ir::Op &O) {
   if (!Def || Def->code() != OpCode::Global)
     return fail(std::string(O.name()) + " of a value that is neither a global nor a "
                 "parameter: the host supplies derivatives of inputs only");
-  NeedsDerivs = true;
   ReadsInputDerivs = true;
-  if (ReadsStreams)
-    return fail("the IR mixes divided-difference streams (stream.u/v) with input "
-                "derivatives (input.du/dv): at_du / at_dv can hold only one of them");
-  int Id = globalId(Def->symbol());
-  if (Id >= 0)
-    GlobalsShifted |= 1ul << Id;
-  std::string Field = std::string("st->") +
-                      (O.code() == OpCode::InputDu ? "at_du" : "at_dv") + "->" +
-                      Def->symbol();
-  define(O.result(), globalRead(Field, Def->symbol(), T));
+  emitAtRead(O, *Def, O.code() == OpCode::InputDu);
 }
 
 void Emitter::emitOp(const ir::Op &O) {

@@ -89,6 +89,21 @@ MixedSpec randomSpec(RangeGen &G, const std::vector<double> &Sp, int M,
   return S;
 }
 
+/// F.Arity random mixed operands with a common anchor: their specs S, the values X
+/// (a form over M symbols with its narrower hull) and the hulls XI.
+template <class T, class B>
+void randomOperands(RangeGen &G, const FnCase &F, int M, T (*FromForm)(B, slrt_interval),
+                    MixedSpec S[3], T X[3], slrt_interval XI[3]) {
+  double Anchor[MaxSyms + 1];
+  for (double &A : Anchor)
+    A = G.uniform(-1.0, 1.0);
+  for (int K = 0; K < F.Arity; ++K) {
+    S[K] = randomSpec(G, F.Specials, M, Anchor);
+    XI[K] = slrt_ia_make(S[K].HLo, S[K].HHi);
+    X[K] = FromForm(buildForm<B>(S[K], M), XI[K]);
+  }
+}
+
 template <class T, class B>
 void runMixed(const FnCase &F, T (*Fn)(const T *), B (*Form)(T), T (*FromForm)(B, slrt_interval),
               int M, int N, const char *Mode) {
@@ -98,13 +113,8 @@ void runMixed(const FnCase &F, T (*Fn)(const T *), B (*Form)(T), T (*FromForm)(B
   for (int C = 0; C < N; ++C) {
     MixedSpec S[3];
     T X[3];
-    double Anchor[MaxSyms + 1];
-    for (double &A : Anchor)
-      A = G.uniform(-1.0, 1.0);
-    for (int K = 0; K < F.Arity; ++K) {
-      S[K] = randomSpec(G, F.Specials, M, Anchor);
-      X[K] = FromForm(buildForm<B>(S[K], M), slrt_ia_make(S[K].HLo, S[K].HHi));
-    }
+    slrt_interval XI[3];
+    randomOperands(G, F, M, FromForm, S, X, XI);
     T Z = Fn(X);
     slrt_interval H = ov::range(Z);
     B Zf = Form(Z);
@@ -153,14 +163,7 @@ void runNeverWider(const FnCase &F, T (*Fn)(const T *), T (*FromForm)(B, slrt_in
     MixedSpec S[3];
     T X[3];
     slrt_interval XI[3];
-    double Anchor[MaxSyms + 1];
-    for (double &A : Anchor)
-      A = G.uniform(-1.0, 1.0);
-    for (int K = 0; K < F.Arity; ++K) {
-      S[K] = randomSpec(G, F.Specials, M, Anchor);
-      XI[K] = slrt_ia_make(S[K].HLo, S[K].HHi);
-      X[K] = FromForm(buildForm<B>(S[K], M), XI[K]);
-    }
+    randomOperands(G, F, M, FromForm, S, X, XI);
     T Z = Fn(X);
     slrt_interval R = ov::range(Z), I = F.IA(XI), RF = ov::range(Z.f), XM[3];
     // The one exception, a domain error: when the operands' mixed ranges lie wholly
