@@ -100,7 +100,12 @@ void Emitter::emitTemplated(const ir::Op &O) {
   // Uniform results are computed in double even in the range modes.
   const ModeDescriptor &M = Range || !range() ? Mode : pointMode();
   auto It = M.OpTemplates.end();
-  if (Range) { // a variant for uniform operands first ("mul.ff#u1")
+  // x * x of one varying value: the square ("mul.ff#same" -> sqr), which interval
+  // arithmetic bounds below by 0 and affine arithmetic computes with fewer operations
+  if (Range && O.numOperands() == 2 && O.operand(0) == O.operand(1) &&
+      O.operand(0)->isVarying())
+    It = M.OpTemplates.find(Key + "#same");
+  if (Range && It == M.OpTemplates.end()) { // a variant for uniform operands ("mul.ff#u1")
     std::string Mask;
     for (unsigned I = 0; I < O.numOperands() && I < 10; ++I)
       if (!O.operand(I)->isVarying())

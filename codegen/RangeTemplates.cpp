@@ -33,6 +33,7 @@ const Row RangeOps[] = {
     {"sub.ft", "@3sub(@3splat($0), $1)"},
     {"sub.tf", "@3sub($0, @3splat($1))"},
     {"mul.ff", "@mul($0, $1)"},
+    {"mul.ff#same", "@sqr($0)"}, // x * x of one value (EmitCOps.cpp)
     {"mul.tt", "@3mul($0, $1)"},
     {"mul.ft", "@3scale($1, $0)"},
     {"mul.tf", "@3scale($0, $1)"},

@@ -28,7 +28,8 @@ surface syms(float n = 4)
 // K4: Noise-symbol slots (docs/codegen.md): 0 = e_u, 1 = e_v, 2 = [[A:v[0-9]+]], 3 = [[B:v[0-9]+]].
 // K4: slrt_aa [[A]] = slrt_aa_sin(
 // K4-NEXT: [[A]] = slrt_aa_fresh([[A]], 2);
-// K4: slrt_aa [[B]] = slrt_aa_mul(
+// (b * b of one value is emitted as its square)
+// K4: slrt_aa [[B]] = slrt_aa_sqr(
 // K4-NEXT: [[B]] = slrt_aa_fresh([[B]], 3);
 // K4: for (;;) {
 // K4-NOT: slrt_aa_fresh
