@@ -12,6 +12,7 @@ add_library(slcPasses
   Inline.cpp
   PassManager.cpp
   Pipeline.cpp
+  Schedule.cpp
   SimplifyBranches.cpp
   Uniformity.cpp
 )

@@ -18,6 +18,7 @@
 #include "passes/DerivativeExpansion.h"
 #include "passes/IfConversion.h"
 #include "passes/LoopConversion.h"
+#include "passes/Schedule.h"
 #include "passes/Inline.h"
 #include "passes/SimplifyBranches.h"
 #include "passes/Uniformity.h"

@@ -47,9 +47,11 @@ std::vector<std::string> pipelineFor(ArithMode Mode, bool AD) {
     // Range arithmetic: make derivatives explicit, then turn varying loops and
     // ifs into weighted forms (loops first: their exit tests are varying ifs of
     // their own). simplify-branches must not run after if-conversion.
+    // Last, the latency-first order of each straight-line stretch (the emitted C
+    // keeps it).
     P.insert(P.end(), {"derivative-analysis", "derivative-expansion", "uniformity",
                        "cse", "loop-conversion", "if-conversion", "uniformity",
-                       "constfold", "cse", "dce"});
+                       "constfold", "cse", "dce", "schedule"});
     break;
   }
   return P;

@@ -20,10 +20,11 @@ surface wif(float density = 0.25)
 // CHECK: double v0_density = p->density;
 // IA: slrt_interval [[S:v[0-9]+_s]] = st->g.s;
 // AA: slrt_aa [[S:v[0-9]+_s]] = st->g.s;
-// IA: [[LT:v[0-9]+]] = slrt_ia_lt({{.*}}, slrt_ia_const(v0_density));
-// AA: [[LT:v[0-9]+]] = slrt_aa_lt({{.*}}, slrt_aa_const(v0_density));
-// IA: [[W:v[0-9]+]] = slrt_ia_or([[LT]], {{.*}});
-// AA: [[W:v[0-9]+]] = slrt_aa_or([[LT]], {{.*}});
+// (the two comparisons in either order: the schedule pass may swap them)
+// IA: slrt_ia_lt({{.*}}, slrt_ia_const(v0_density));
+// AA: slrt_aa_lt({{.*}}, slrt_aa_const(v0_density));
+// IA: [[W:v[0-9]+]] = slrt_ia_or(v{{[0-9]+}}, v{{[0-9]+}});
+// AA: [[W:v[0-9]+]] = slrt_aa_or(v{{[0-9]+}}, v{{[0-9]+}});
 // CHECK: slrt_interval [[R:w[0-9]+]] = slrt_{{ia|aa}}_range([[W]]);
 // CHECK-NEXT: if ([[R]].lo > 0.5) {
 // CHECK-NEXT: = slrt_{{ia|aa}}_const({{v[0-9]+}});
