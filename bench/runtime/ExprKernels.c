@@ -38,19 +38,22 @@ slrt_am4 SLRT_BENCH_FN(am4)(slrt_am4 x, slrt_am4 y);
 
 double SLRT_BENCH_FN(double)(double x, double y) { return x * x - x + sin(y) * x; }
 
+/* The range modes in the order and with the calls slc emits for the expression
+   (lit test range-codegen/schedule.sl): x * x of one value is the square, and the
+   schedule pass starts the sin first. */
 slrt_interval SLRT_BENCH_FN(ia)(slrt_interval x, slrt_interval y) {
-  slrt_interval v1 = slrt_ia_mul(x, x);
-  slrt_interval v2 = slrt_ia_sub(v1, x);
   slrt_interval v3 = slrt_ia_sin(y);
+  slrt_interval v1 = slrt_ia_sqr(x);
+  slrt_interval v2 = slrt_ia_sub(v1, x);
   slrt_interval v4 = slrt_ia_mul(v3, x);
   return slrt_ia_add(v2, v4);
 }
 
 #define SLRT_BENCH_EXPR_AA(P)                                                            \
   slrt_##P SLRT_BENCH_FN(P)(slrt_##P x, slrt_##P y) {                                    \
-    slrt_##P v1 = slrt_##P##_mul(x, x);                                                  \
-    slrt_##P v2 = slrt_##P##_sub(v1, x);                                                 \
     slrt_##P v3 = slrt_##P##_sin(y);                                                     \
+    slrt_##P v1 = slrt_##P##_sqr(x);                                                     \
+    slrt_##P v2 = slrt_##P##_sub(v1, x);                                                 \
     slrt_##P v4 = slrt_##P##_mul(v3, x);                                                 \
     return slrt_##P##_add(v2, v4);                                                       \
   }

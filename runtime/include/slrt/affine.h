@@ -66,9 +66,6 @@ extern "C" {
 #define SLRT_AMK3(name) slrt_am2_3_##name
 #define SLRT_AMB_T slrt_aa2
 #define SLRT_AMB(name) slrt_aa2_##name
-#ifdef SLRT_AA_VEC
-#define SLRT_AMB_MUL slrt_aa2_mul_lanes /* see slrt_aa2_mul_lanes */
-#endif
 #include "slrt/affine_mixed_impl.h"
 #undef SLRT_AMK_T
 #undef SLRT_AMK

@@ -15,13 +15,15 @@
  *   slrt_lin_best(l1, l2, hx)  l1 (the sloped one) unless l2.d <= l1.d or l1's hull
  *                              |alpha| hx + d is over 1.5 times l2's
  *   slrt_lin_sin_small(x0, hx), slrt_lin_cos_small(x0, hx)   (static inline) the plain-
- *                              double sin/cos band for a form of centre x0 whose values
- *                              all lie within hx <= 0.5 of x0 (no range needed)
+ *                              double sin/cos band from the kernel of slrt/trig.h for a
+ *                              form of centre x0 whose values all lie within hx <= 0.5
+ *                              of x0 (no range needed)
  */
 #ifndef SLRT_AFFINE_APPROX_H
 #define SLRT_AFFINE_APPROX_H
 
 #include "slrt/interval.h"
+#include "slrt/trig.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -62,55 +64,47 @@ slrt_lin slrt_lin_round(double x0, double a, double b);
 slrt_lin slrt_lin_hermite(double x0, double a, double b);
 
 /** The sin/cos band in plain doubles for |t - x0| <= hx <= 0.5 (docs/runtime-math.md
- *  3.1, "Fast sin/cos"): fv ~ f(x0), dv ~ f'(x0) from libm (errors ef, ed <=
- *  |y| 2^-48 + 2^-1022), alpha = dv, g(t) = f(x0) + (f'(x0) - dv)(t - x0) + R with
- *  R = -f(xi)/2 (t - x0)^2, |f(xi)| <= M = min(1, |fv| + ef + hx) (Lipschitz 1), and R
- *  one-signed when f keeps its sign on the range. The terms that depend on hx only
- *  (hxt >= hx + 2^-1022 and hh >= hx^2 / 2, both with their roundings) are formed
- *  beside the libm call, so few operations follow it. */
-static inline slrt_lin slrt_lin_sincos_small(double hx, double fv, double dv) {
-  double hxt = (hx + 0x1p-1021) * (1.0 + 0x1p-50), hh = hx * hx * (0.5 + 0x1p-49);
-  double afv = fabs(fv);
-  double efhx = afv * 0x1p-47 + hxt;                          /* >= ef + hx */
-  double m = slrt_min(1.0, afv * (1.0 + 0x1p-47) + hxt);      /* >= M */
+ *  3.1, "Fast sin/cos"), from the kernel's values for f = sin or cos at x0 (fields of
+ *  slrt_sincos_err): fv ~ f(x0) within ef, with ef >= 2^-51 mf and
+ *  mf (1 + 2^-51) >= |f(x0)|; an early f1 ~ f(x0) within ef1; dv ~ f'(x0) within ed.
+ *  alpha = dv and g(t) = f(x0) + (f'(x0) - dv)(t - x0) + R with
+ *  R = -f(xi)/2 (t - x0)^2, |f(xi)| <= M = min(1, |f(x0)| + hx) (Lipschitz 1), and R
+ *  one-signed when f keeps its sign on the range, which |f1| > ef1 + hx proves. Only
+ *  the centre waits for fv: the half-width and the sign test use the early values. */
+static inline SLRT_ALWAYS_INLINE slrt_lin slrt_lin_sincos_small(double hx, double fv,
+                                                                double ef, double mf,
+                                                                double f1, double ef1,
+                                                                double dv, double ed) {
+  double hh = hx * hx * (0.5 + 0x1p-49);
+  double m = slrt_min(1.0, (mf + hx) * (1.0 + 0x1p-50));     /* >= M */
   double q = m * hh;                                          /* >= M hx^2 / 2 */
-  /* R in [-q, 0] when fv > efhx, [0, q] when fv < -efhx, else [-q, q]: the band is
-     c = fv + kc q (an exact halving) with half-width kd0 q (kd0 = 1/2 or 1) */
-  double kc = fv > efhx ? -0.5 : (fv < -efhx ? 0.5 : 0.0);
-  double kd = kc != 0.0 ? 0.5 + 0x1p-52 : 1.0 + 0x1p-52;      /* kd0 + 2^-52 */
+  /* the kernel's errors ef and ed hx, and the rounding of c, <= 2^-53 (|fv| + q/2): the
+     q part is inside the factors of q below, the |fv| part inside ef / 2
+     (ef >= 2^-51 mf) */
+  double e0 = ef * 1.5 + ed * hx;
+  /* R in [-q, 0] when f1 > ef1 + hx, [0, q] when f1 < -(ef1 + hx), else [-q, q]: the
+     band is c = fv -+ q/2 with half-width q/2 (one-signed) or c = fv with half-width q,
+     each plus 2^-52 q; both half-widths are formed before the test selects one */
+  double d1 = slrt_rad_up(q * (0.5 + 0x1p-52) + e0);
+  double d2 = slrt_rad_up(q * (1.0 + 0x1p-52) + e0);
+  int one = fabs(f1) > (ef1 + hx) * (1.0 + 0x1p-51);
+  double hq = 0.5 * q;
   slrt_lin l;
   l.alpha = dv;
-  l.c = fv + kc * q;
-  /* kd q + afv 2^-52 >= kd0 q + (afv + q) 2^-52 >= the band plus the rounding of c;
-     afv 2^-48 + 2^-1022 >= ef and (|dv| 2^-48 + 2^-1022) hx >= ed hx the libm errors */
-  l.d = slrt_rad_up(q * kd + ((afv * (0x1p-48 + 0x1p-52) + 0x1p-1022) +
-                              (fabs(dv) * 0x1p-48 + 0x1p-1022) * hx));
+  l.c = fv + (one ? (f1 > 0.0 ? -hq : hq) : 0.0);
+  l.d = one ? d1 : d2;
   return l;
 }
-/* sin(x0) and cos(x0) from one libm call: glibc's sincos (same algorithms and error
-   bounds as sin and cos). Called explicitly because shaders are compiled with errno
-   semantics, under which the compiler does not merge sin and cos itself. C++ sees the
-   declaration of <math.h> (_GNU_SOURCE); C declares it here (compatible with glibc's). */
-#if defined(__GLIBC__) && (!defined(__cplusplus) || defined(_GNU_SOURCE))
-#ifndef __cplusplus
-extern void sincos(double x, double *s, double *c);
-#endif
-#define SLRT_SINCOS(x, s, c) sincos((x), (s), (c))
-#else
-#define SLRT_SINCOS(x, s, c) (*(s) = sin(x), *(c) = cos(x))
-#endif
 
 /** sin over a form of centre x0 with every value within hx <= 0.5 of x0. */
-static inline slrt_lin slrt_lin_sin_small(double x0, double hx) {
-  double s, c;
-  SLRT_SINCOS(x0, &s, &c);
-  return slrt_lin_sincos_small(hx, s, c);
+static inline SLRT_ALWAYS_INLINE slrt_lin slrt_lin_sin_small(double x0, double hx) {
+  slrt_sincos_e k = slrt_sincos_err(x0);
+  return slrt_lin_sincos_small(hx, k.s, k.es, k.ms, k.s1, k.es1, k.c, k.ec);
 }
 /** cos over a form of centre x0 with every value within hx <= 0.5 of x0. */
-static inline slrt_lin slrt_lin_cos_small(double x0, double hx) {
-  double s, c;
-  SLRT_SINCOS(x0, &s, &c);
-  return slrt_lin_sincos_small(hx, c, -s);
+static inline SLRT_ALWAYS_INLINE slrt_lin slrt_lin_cos_small(double x0, double hx) {
+  slrt_sincos_e k = slrt_sincos_err(x0);
+  return slrt_lin_sincos_small(hx, k.c, k.ec, k.mc, k.c1, k.ec1, -k.s, k.es);
 }
 
 #ifdef __cplusplus

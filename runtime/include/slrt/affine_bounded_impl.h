@@ -30,26 +30,6 @@
 #define SLRT_AAK_MUL_INLINE
 #endif
 
-/* The K = 2 form as one 4-lane vector [c, x0, x1, r] (GCC/Clang vector extensions: one
-   AVX register with -march=x86-64-v3, two SSE2 registers on baseline x86-64). Every
-   lane operation is the IEEE operation of the scalar code; only the order of the short
-   nonnegative sums differs, which the (1 + 2^-49) factors cover for any order
-   (docs/runtime-math.md 4.1). SLRT_NO_VEC selects the scalar code. */
-#if !defined(SLRT_AA_VEC) && !defined(SLRT_NO_VEC) && (defined(__GNUC__) || defined(__clang__))
-#define SLRT_AA_VEC 1
-typedef double slrt_v4d __attribute__((vector_size(32), aligned(8)));
-typedef long long slrt_v4i __attribute__((vector_size(32), aligned(8)));
-/* (vectors are never passed by value: without AVX that changes the ABI) */
-/** The lanes of a K = 2 form, built from its fields: an operand in memory is then read
- *  by loads no wider than the stores that wrote it (a 32-byte load that spans two
- *  16-byte stores stalls store forwarding; the expression benchmark ran 1.8x slower). */
-#define SLRT_AA2_LANES(a) ((slrt_v4d){(a).c, (a).x[0], (a).x[1], (a).r})
-/** |v| lane-wise (clears the sign bits). */
-#define SLRT_V4D_ABS(v)                                                                  \
-  ((slrt_v4d)((slrt_v4i)(v) & (slrt_v4i){0x7fffffffffffffffLL, 0x7fffffffffffffffLL,    \
-                                         0x7fffffffffffffffLL, 0x7fffffffffffffffLL}))
-#endif
-
 /** A bounded affine form with SLRT_AAK_K symbol slots. */
 typedef struct SLRT_AAK_T {
   double c;
@@ -196,9 +176,9 @@ static inline SLRT_AAK_T SLRT_AAK(scale)(SLRT_AAK_T a, double k) {
   return SLRT_AAK(fin_r)(z);
 }
 /** Applies a linear approximation: alpha (a - a.c) + [c - d, c + d]. The centre l.c is
- *  exact; s = sum |z_i| bounds the coefficients (their rounding and overflow). l.d, the
- *  band's error, is added last: it is the late operand when the band follows a libm
- *  call. */
+ *  exact; |alpha| s with s = sum |a_i| bounds the coefficients (their rounding and
+ *  overflow) and is formed beside the products. l.d, the band's error, is added last:
+ *  it is the late operand when the band follows a libm call. */
 static inline SLRT_AAK_T SLRT_AAK(lin)(SLRT_AAK_T a, slrt_lin l) {
   SLRT_AAK_T z;
   double s = 0.0;
@@ -213,11 +193,34 @@ static inline SLRT_AAK_T SLRT_AAK(lin)(SLRT_AAK_T a, slrt_lin l) {
   z.c = l.c;
   for (i = 0; i < SLRT_AAK_K; ++i) {
     z.x[i] = a.x[i] * l.alpha;
-    s += fabs(z.x[i]);
+    s += fabs(a.x[i]);
   }
-  z.r = slrt_rad_up(l.d + (fabs(l.alpha) * a.r + s * 0x1p-52));
-  return SLRT_AAK(fin_r)(z);
+  /* |alpha| s >= every |z_i| (rounded monotonically), so it also detects an overflow */
+  z.r = slrt_rad_up(l.d + fabs(l.alpha) * (a.r + s * 0x1p-52));
+  if (SLRT_UNLIKELY(!(z.r <= DBL_MAX) || !(fabs(l.alpha) * s <= DBL_MAX)))
+    return SLRT_AAK(entire)();
+  return z;
 }
+
+/** lin for a band whose c and d are finite, |alpha| <= 2 and a form whose radius is at
+ *  most 1/2 (the sin/cos bands of slrt_lin_sin_small and _cos_small): no check can fire
+ *  (|z_i| <= 1, r finite), so none is made. s = sum |a_i| bounds the coefficients'
+ *  rounding through |alpha| s 2^-52 as in lin; rad_up(l.d + X) is regrouped so that l.d,
+ *  the late operand, meets one product and one addition: l.d (1 + 2^-49) + rad_up(X)
+ *  (docs/runtime-math.md 3.2). */
+static inline SLRT_AAK_T SLRT_AAK(lin_small)(SLRT_AAK_T a, slrt_lin l) {
+  SLRT_AAK_T z;
+  double s = 0.0;
+  int i;
+  z.c = l.c;
+  for (i = 0; i < SLRT_AAK_K; ++i) {
+    z.x[i] = a.x[i] * l.alpha;
+    s += fabs(a.x[i]);
+  }
+  z.r = l.d * (1.0 + 0x1p-49) + slrt_rad_up(fabs(l.alpha) * (a.r + s * 0x1p-52));
+  return z;
+}
+#define SLRT_AAK_HAS_LIN_SMALL 1
 
 /* ---- multiplication and division ------------------------------------------------------ */
 
@@ -242,11 +245,13 @@ static inline int SLRT_AAK(is_zero)(SLRT_AAK_T a) {
  *  (docs/runtime-math.md 4.3).
  *  An exact 0 times anything (even the entire line, whose radius is infinite but
  *  whose values are finite reals) is exactly 0; without this rule 0 * inf in the
- *  radius would give NaN and so the entire line. The rounding bounds |a.c| sb + |b.c| sa
- *  and cmag are >= every |coefficient| and |centre|, so an overflow makes r non-finite. */
+ *  radius would give NaN and so the entire line. The rounding bound 2^-47 va wb
+ *  (va = |a.c| + sa, wb = |b.c| + b.r + sb) covers the quadratic bound's, the centre's
+ *  and the coefficients' roundings; va wb >= every |coefficient| and |centre|, so an
+ *  overflow makes r non-finite. */
 static inline SLRT_AAK_MUL_INLINE SLRT_AAK_T SLRT_AAK(mul)(SLRT_AAK_T a, SLRT_AAK_T b) {
   SLRT_AAK_T z;
-  double sa = 0, sb = 0, diag = 0, dabs = 0, aac, abc, va, wb, pq, quad, pc, cmag;
+  double sa = 0, sb = 0, diag = 0, dabs = 0, aac, abc, va, wb, quad, pc;
   int i;
   for (i = 0; i < SLRT_AAK_K; ++i) {
     double p = a.x[i] * b.x[i];
@@ -265,49 +270,40 @@ static inline SLRT_AAK_MUL_INLINE SLRT_AAK_T SLRT_AAK(mul)(SLRT_AAK_T a, SLRT_AA
     return SLRT_AAK(const)(0.0);
   pc = a.c * b.c;
   z.c = pc + 0.5 * diag;
-  cmag = fabs(pc) + 0.5 * dabs;
-  pq = sa * sb;
-  quad = pq - 0.5 * dabs + pq * 0x1p-48; /* >= sa sb - D/2: (3K+5) u <= 32 u, K <= 8 */
-  /* rounding: centre <= 2^-49 cmag, coefficients <= 2^-50 (|a.c| sb + |b.c| sa) */
-  z.r = slrt_rad_up((a.r * wb + b.r * va) +
-                    ((quad + cmag * 0x1p-49) + (aac * sb + abc * sa) * 0x1p-50));
+  /* sa sb - D/2 and every rounding (of quad, the centre and the coefficients) within
+     2^-47 va wb, which is >= sa sb, |a.c b.c| + D/2 and |a.c| sb + |b.c| sa; va wb also
+     bounds every |component|, so an overflow makes it, and r, infinite
+     (docs/runtime-math.md 4.3) */
+  quad = (sa * sb - 0.5 * dabs) + (va * wb) * 0x1p-47;
+  z.r = slrt_rad_up((a.r * wb + b.r * va) + quad);
   return SLRT_AAK(fin_r)(z);
 }
 
-#if SLRT_AAK_K == 2 && defined(SLRT_AA_VEC)
-/* K = 2 in lanes A = [a.c, a.x0, a.x1, a.r], U = |A| (likewise B, V). The same radius
-   as the scalar code, regrouped (docs/runtime-math.md 4.3):
-     |a.c| b.r + |b.c| a.r + (sa + a.r)(sb + b.r) - D/2
-   with G = |a.c| V + |b.c| U: G[3] = |a.c| b.r + |b.c| a.r, G[1] + G[2] = |a.c| sb +
-   |b.c| sa (the coefficients' rounding bound), and ua = U[1] + U[2] + U[3] = sa + a.r,
-   ub = sb + b.r. T = a.c B + b.c A holds the coefficients in lanes 1 and 2. */
-static inline SLRT_AAK_T SLRT_AAK(mul_lanes)(SLRT_AAK_T a, SLRT_AAK_T b) {
+/** a * a: mul(a, a) with the shared terms formed once (the same centre and
+ *  coefficients, bit for bit; the radius a.r (wb + va) + ... is mul's a.r wb + a.r va
+ *  with one rounding less). D = sum a_i^2 = diag, and a is exactly 0 when wb is. */
+static inline SLRT_AAK_T SLRT_AAK(sqr_form)(SLRT_AAK_T a) {
   SLRT_AAK_T z;
-  slrt_v4d A = SLRT_AA2_LANES(a), B = SLRT_AA2_LANES(b), U, V, P, T, G;
-  double pc, diag, dabs, ua, ub, pq, quad, cmag;
-  U = SLRT_V4D_ABS(A);
-  V = SLRT_V4D_ABS(B);
-  ua = (U[1] + U[2]) + U[3];
-  ub = (V[1] + V[2]) + V[3];
-  /* is_zero(a), is_zero(b): a sum of nonnegative terms is 0 exactly when every term is */
-  if (SLRT_UNLIKELY(slrt_min(U[0] + ua, V[0] + ub) == 0.0))
+  double sa = fabs(a.x[0]), diag = a.x[0] * a.x[0], aac, va, wb, quad;
+  int i;
+  z.x[0] = 2.0 * (a.c * a.x[0]);
+  for (i = 1; i < SLRT_AAK_K; ++i) {
+    diag += a.x[i] * a.x[i];
+    sa += fabs(a.x[i]);
+    z.x[i] = 2.0 * (a.c * a.x[i]);
+  }
+  aac = fabs(a.c);
+  va = aac + sa;
+  wb = aac + (a.r + sa);
+  if (SLRT_UNLIKELY(wb == 0.0))
     return SLRT_AAK(const)(0.0);
-  P = A * B;
-  T = a.c * B + b.c * A;
-  G = U[0] * V + V[0] * U;
-  pc = P[0];
-  diag = P[1] + P[2];
-  dabs = fabs(P[1]) + fabs(P[2]);
-  T[0] = pc + 0.5 * diag;
-  cmag = fabs(pc) + 0.5 * dabs;
-  pq = ua * ub;
-  quad = pq - 0.5 * dabs + pq * 0x1p-48; /* >= ua ub - D/2: 13 u <= 32 u */
-  /* rounding: centre <= 2^-49 cmag, coefficients <= 2^-50 (|a.c| sb + |b.c| sa) */
-  T[3] = slrt_rad_up(G[3] + ((quad + cmag * 0x1p-49) + (G[1] + G[2]) * 0x1p-50));
-  memcpy(&z, &T, sizeof z); /* one vector store, as in add */
+  z.c = a.c * a.c + 0.5 * diag;
+  quad = (sa * sa - 0.5 * diag) + (va * wb) * 0x1p-47;
+  z.r = slrt_rad_up(a.r * (wb + va) + quad);
   return SLRT_AAK(fin_r)(z);
 }
-#endif
+#define SLRT_AAK_HAS_SQR_FORM 1
+
 /** a / k for a scalar k (k = 0 gives the entire line). */
 static inline SLRT_AAK_T SLRT_AAK(divc)(SLRT_AAK_T a, double k) {
   SLRT_AAK_T z;

@@ -29,7 +29,11 @@ static inline SLRT_AAK_T SLRT_AAK(widen)(SLRT_AAK_T z, double e) {
 #endif
 
 static inline SLRT_AAK_T SLRT_AAK(sqr)(SLRT_AAK_T a) {
+#ifdef SLRT_AAK_HAS_SQR_FORM
+  return SLRT_AAK(sqr_form)(a);
+#else
   return SLRT_AAK_HULL(SLRT_AAK(mul)(a, a), slrt_ia_sqr(SLRT_AAK(range)(a)));
+#endif
 }
 static inline SLRT_AAK_T SLRT_AAK(recip)(SLRT_AAK_T a) {
   slrt_interval X = SLRT_AAK(range)(a);
@@ -69,12 +73,18 @@ SLRT_AAK_UNARY(hermite, slrt_ia_hermite(X))
 
 /* sin, cos: radius(a) >= |t - a.c| for every value t of the form, so a small form takes
    the plain-double band directly, without forming the range */
+#ifdef SLRT_AAK_HAS_LIN_SMALL
+#define SLRT_AAK_LIN_SMALL(a, l) SLRT_AAK(lin_small)((a), (l))
+#else
+#define SLRT_AAK_LIN_SMALL(a, l) SLRT_AAK(lin)((a), (l))
+#endif
 #define SLRT_AAK_SINCOS(fn)                                                              \
   static inline SLRT_AAK_T SLRT_AAK(fn)(SLRT_AAK_T a) {                                  \
     double hx = SLRT_AAK(radius)(a);                                                     \
     slrt_interval X;                                                                     \
     if (hx <= 0.5)                                                                       \
-      return SLRT_AAK_HULL(SLRT_AAK(lin)(a, slrt_lin_##fn##_small(SLRT_AAK_CENTRE(a), hx)), \
+      return SLRT_AAK_HULL(                                                              \
+          SLRT_AAK_LIN_SMALL(a, slrt_lin_##fn##_small(SLRT_AAK_CENTRE(a), hx)),          \
                            slrt_ia_##fn(SLRT_AAK(range)(a)));                            \
     X = SLRT_AAK(range)(a);                                                              \
     return SLRT_AAK_HULL(SLRT_AAK(lin)(a, slrt_lin_##fn(SLRT_AAK_CENTRE(a), X.lo, X.hi)), \
@@ -83,6 +93,7 @@ SLRT_AAK_UNARY(hermite, slrt_ia_hermite(X))
 SLRT_AAK_SINCOS(sin)
 SLRT_AAK_SINCOS(cos)
 #undef SLRT_AAK_SINCOS
+#undef SLRT_AAK_LIN_SMALL
 
 /** log(a) / log(base). */
 static inline SLRT_AAK_T SLRT_AAK(log_base)(SLRT_AAK_T a, SLRT_AAK_T base) {
@@ -280,3 +291,5 @@ static inline SLRT_AAK_T SLRT_AAK(mix)(SLRT_AAK_T a, SLRT_AAK_T b, SLRT_AAK_T t)
 #undef SLRT_AAK_CENTRE
 #undef SLRT_AAK_HULL
 #undef SLRT_AAK_OWN_HULL
+#undef SLRT_AAK_HAS_LIN_SMALL
+#undef SLRT_AAK_HAS_SQR_FORM

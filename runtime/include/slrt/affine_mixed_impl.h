@@ -115,10 +115,26 @@ static inline SLRT_AMK_T SLRT_AMK(mul)(SLRT_AMK_T a, SLRT_AMK_T b) {
   }
   return SLRT_AMK(make_)(SLRT_AMB_MUL(a.f, b.f), slrt_ia_mul(a.h, b.h));
 }
+/** a * a: the bounded square of the form, the interval square of the hull (so the
+ *  same rules as mul(a, a): exact 0, an exact square of a point hull). */
+static inline SLRT_AMK_T SLRT_AMK(sqr_form)(SLRT_AMK_T a) {
+  if (a.h.lo == 0.0 && a.h.hi == 0.0)
+    return SLRT_AMK(const)(0.0);
+  if (a.h.lo == a.h.hi) {
+    double p = a.h.lo * a.h.lo;
+    if (fabs(p) >= 0x1p-900 && fabs(p) <= DBL_MAX && fma(a.h.lo, a.h.lo, -p) == 0.0)
+      return SLRT_AMK(const)(p);
+  }
+  return SLRT_AMK(make_)(SLRT_AMB(sqr_form)(a.f), slrt_ia_sqr(a.h));
+}
 /** A linear approximation applied to the form; the hull comes from the caller's hook
  *  (alone, the result's range is the form's). */
 static inline SLRT_AMK_T SLRT_AMK(lin)(SLRT_AMK_T a, slrt_lin l) {
   return SLRT_AMK(make_)(SLRT_AMB(lin)(a.f, l), slrt_ia_entire());
+}
+/** lin_small of the bounded core (its conditions are the caller's). */
+static inline SLRT_AMK_T SLRT_AMK(lin_small)(SLRT_AMK_T a, slrt_lin l) {
+  return SLRT_AMK(make_)(SLRT_AMB(lin_small)(a.f, l), slrt_ia_entire());
 }
 static inline SLRT_AMK_T SLRT_AMK(weight)(int surelyTrue, int surelyFalse) {
   return SLRT_AMK(make_)(SLRT_AMB(weight)(surelyTrue, surelyFalse),
@@ -144,6 +160,8 @@ static inline SLRT_AMK_T SLRT_AMK(fresh)(SLRT_AMK_T a, int slot) {
 }
 
 #define SLRT_AAK_MIXED 1
+#define SLRT_AAK_HAS_LIN_SMALL 1
+#define SLRT_AAK_HAS_SQR_FORM 1
 #define SLRT_AAK_CENTRE(a) ((a).f.c)
 #define SLRT_AAK_HULL(z, H) SLRT_AMK(with_hull)((z), (H))
 #define SLRT_AAK_OWN_HULL(a) ((a).h)

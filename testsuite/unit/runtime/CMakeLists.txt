@@ -5,5 +5,5 @@
 slc_add_unittest(runtime_arith_tests
   SOURCES RefMath.cpp RoundingTest.cpp SoundnessIATest.cpp SoundnessAATest.cpp
           SoundnessMixedTest.cpp
-          TightnessTest.cpp AffineKTest.cpp TriplesTest.cpp
+          TightnessTest.cpp AffineKTest.cpp TriplesTest.cpp TrigKernelTest.cpp
   LIBS slrt PkgConfig::MPFR)

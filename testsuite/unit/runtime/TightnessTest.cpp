@@ -255,61 +255,56 @@ TEST(BoundedCoreOps, OverflowGivesTheEntireLineWithFiniteComponents) {
                 slrt_aa4_scale, slrt_aa4_divc, slrt_aa4_lin, slrt_aa4_const>();
   overflowCases<slrt_aa8, slrt_aa8_input, slrt_aa8_add, slrt_aa8_sub, slrt_aa8_mul,
                 slrt_aa8_scale, slrt_aa8_divc, slrt_aa8_lin, slrt_aa8_const>();
-#ifdef SLRT_AA_VEC
-  overflowCases<slrt_aa2, slrt_aa2_input, slrt_aa2_add, slrt_aa2_sub, slrt_aa2_mul_lanes,
-                slrt_aa2_scale, slrt_aa2_divc, slrt_aa2_lin, slrt_aa2_const>();
-#endif
 }
 
-#ifdef SLRT_AA_VEC
-// The lane form of the K = 2 product (the mixed types' product) is the same product:
-// the same centre and coefficients bit for bit (the same operations in the same order)
-// and a radius that bounds the same real number, so it differs from the scalar one by
-// the rounding of the regrouped sums only. Its soundness against MPFR is
-// MixedSoundness's (am2 mul checks the form too); here: agreement, and the exact-zero
-// rule.
-TEST(BoundedCoreOps, LaneProductIsTheScalarProduct) {
-  std::mt19937_64 Rng(20261213);
+
+// The bounded square (what the emitter calls for x * x) is mul(a, a) with the shared
+// terms formed once: the same centre and coefficients bit for bit, a radius that
+// bounds the same real number, the exact-zero rule and the overflow rule. Its
+// soundness against MPFR is AASoundness's (the table's sqr).
+template <class F, F (*Input)(double, double, int), F (*Mul)(F, F), F (*Sqr)(F),
+          F (*Const)(double), F (*Entire)()>
+void squareIsTheProduct() {
+  std::mt19937_64 Rng(1213);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   std::uniform_int_distribution<int> Exp(-30, 30);
-  auto randomForm = [&] {
-    slrt_aa2 A;
-    A.c = std::ldexp(U(Rng), Exp(Rng));
-    A.x[0] = std::ldexp(U(Rng), Exp(Rng));
-    A.x[1] = std::ldexp(U(Rng), Exp(Rng));
-    A.r = std::ldexp(std::fabs(U(Rng)), Exp(Rng));
-    return A;
-  };
+  constexpr int K = sizeof(F().x) / sizeof(double);
   for (int I = 0; I < 100000; ++I) {
-    slrt_aa2 A = randomForm(), B = randomForm();
-    if (I % 7 == 0)
-      B = A; // squares
-    slrt_aa2 S = slrt_aa2_mul(A, B), L = slrt_aa2_mul_lanes(A, B);
-    ASSERT_EQ(S.c, L.c) << I;
-    ASSERT_EQ(S.x[0], L.x[0]) << I;
-    ASSERT_EQ(S.x[1], L.x[1]) << I;
-    // both radii bound the same real number within their few roundings
-    ASSERT_LE(L.r, S.r * (1 + 0x1p-44) + 0x1p-1020) << I;
-    ASSERT_LE(S.r, L.r * (1 + 0x1p-44) + 0x1p-1020) << I;
+    F A = Const(0.0);
+    A.c = std::ldexp(U(Rng), Exp(Rng));
+    for (int J = 0; J < K; ++J)
+      A.x[J] = I % 5 == J ? 0.0 : std::ldexp(U(Rng), Exp(Rng));
+    A.r = I % 3 ? std::ldexp(std::fabs(U(Rng)), Exp(Rng)) : 0.0;
+    F S = Sqr(A), M = Mul(A, A);
+    ASSERT_EQ(S.c, M.c) << I;
+    for (int J = 0; J < K; ++J)
+      ASSERT_EQ(S.x[J], M.x[J]) << I;
+    ASSERT_LE(S.r, M.r * (1 + 0x1p-48) + 0x1p-1020) << I;
+    ASSERT_LE(M.r, S.r * (1 + 0x1p-48) + 0x1p-1020) << I;
   }
-  slrt_aa2 Zero = slrt_aa2_const(0.0), E = slrt_aa2_entire();
-  slrt_aa2 X = slrt_aa2_input(0.5, 0.25, 1);
-  for (slrt_aa2 Z : {slrt_aa2_mul_lanes(Zero, X), slrt_aa2_mul_lanes(X, Zero),
-                     slrt_aa2_mul_lanes(Zero, E), slrt_aa2_mul_lanes(E, Zero)}) {
-    EXPECT_EQ(Z.c, 0.0);
-    EXPECT_EQ(Z.x[0], 0.0);
-    EXPECT_EQ(Z.x[1], 0.0);
-    EXPECT_EQ(Z.r, 0.0);
-  }
-  // x * x for x = e_0 over [-1, 1]: 1/2 + 1/2 e (hull [0, 1]), as the scalar product
-  slrt_interval R = slrt_aa2_range(slrt_aa2_mul_lanes(slrt_aa2_input(0.0, 1.0, 0),
-                                                      slrt_aa2_input(0.0, 1.0, 0)));
-  slrt_interval Rs = slrt_aa2_range(slrt_aa2_mul(slrt_aa2_input(0.0, 1.0, 0),
-                                                 slrt_aa2_input(0.0, 1.0, 0)));
-  EXPECT_EQ(R.lo, Rs.lo);
-  EXPECT_EQ(R.hi, Rs.hi);
+  F Z = Sqr(Const(0.0));
+  EXPECT_EQ(Z.c, 0.0);
+  EXPECT_EQ(Z.r, 0.0);
+  F E = Sqr(Entire());
+  EXPECT_FALSE(E.r <= DBL_MAX);
+  F Big = Sqr(Input(0x1p600, 0x1p599, 0));
+  EXPECT_FALSE(Big.r <= DBL_MAX) << "an overflowing square is the entire line";
+  EXPECT_TRUE(std::isfinite(Big.c));
+  // x * x for x = e_0 over [-1, 1]: [0, 1] as the product
+  slrt_interval R = slrt_aa2_range(slrt_aa2_sqr(slrt_aa2_input(0.0, 1.0, 0)));
+  EXPECT_LE(R.lo, 0.0);
+  EXPECT_GE(R.lo, -0x1p-46);
+  EXPECT_GE(R.hi, 1.0);
 }
-#endif
+
+TEST(BoundedCoreOps, SquareIsTheProductWithItself) {
+  squareIsTheProduct<slrt_aa2, slrt_aa2_input, slrt_aa2_mul, slrt_aa2_sqr, slrt_aa2_const,
+                     slrt_aa2_entire>();
+  squareIsTheProduct<slrt_aa4, slrt_aa4_input, slrt_aa4_mul, slrt_aa4_sqr, slrt_aa4_const,
+                     slrt_aa4_entire>();
+  squareIsTheProduct<slrt_aa8, slrt_aa8_input, slrt_aa8_mul, slrt_aa8_sqr, slrt_aa8_const,
+                     slrt_aa8_entire>();
+}
 
 TEST(BoundedCoreOps, ExactZeroRuleFromTheRadiusSums) {
   // exactly 0 times a form or the entire line is exactly 0; 0 +- r (r > 0) is not zero
