@@ -237,13 +237,22 @@ static inline SLRT_AAK_T SLRT_AAK(not)(SLRT_AAK_T w) {
 static inline SLRT_AAK_T SLRT_AAK(ne)(SLRT_AAK_T x, SLRT_AAK_T y) {
   return SLRT_AAK(not)(SLRT_AAK(eq)(x, y));
 }
+/** a and b = a b; a decided operand (exactly 1 or 0) gives the other operand or 0
+ *  exactly, so decided conditions combine into decided weights (the product's rounding
+ *  term would leave 1 +- 2^-47 and blend would not select a branch). */
 static inline SLRT_AAK_T SLRT_AAK(and)(SLRT_AAK_T a, SLRT_AAK_T b) {
-  return SLRT_AAK_HULL(SLRT_AAK(mul)(a, b),
-                       slrt_ia_mul(SLRT_AAK(range)(a), SLRT_AAK(range)(b)));
+  slrt_interval A = SLRT_AAK(range)(a), B = SLRT_AAK(range)(b);
+  if (A.lo == 1.0 && A.hi == 1.0)
+    return b;
+  if (B.lo == 1.0 && B.hi == 1.0)
+    return a;
+  if ((A.lo == 0.0 && A.hi == 0.0) || (B.lo == 0.0 && B.hi == 0.0))
+    return SLRT_AAK(const)(0.0);
+  return SLRT_AAK_HULL(SLRT_AAK(mul)(a, b), slrt_ia_mul(A, B));
 }
-/** a or b = 1 - (1 - a)(1 - b). */
+/** a or b = 1 - (1 - a)(1 - b), the product through and (decided operands stay exact). */
 static inline SLRT_AAK_T SLRT_AAK(or)(SLRT_AAK_T a, SLRT_AAK_T b) {
-  return SLRT_AAK(not)(SLRT_AAK(mul)(SLRT_AAK(not)(a), SLRT_AAK(not)(b)));
+  return SLRT_AAK(not)(SLRT_AAK(and)(SLRT_AAK(not)(a), SLRT_AAK(not)(b)));
 }
 /** w a + (1 - w) b = b + w (a - b); decided weights select a branch exactly. */
 static inline SLRT_AAK_T SLRT_AAK(blend)(SLRT_AAK_T w, SLRT_AAK_T a, SLRT_AAK_T b) {

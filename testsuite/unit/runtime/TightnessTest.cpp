@@ -98,6 +98,37 @@ TEST(Tightness, XLessThanXPlusOneIsDecided) {
   EXPECT_EQ(R.hi, 1.0);
 }
 
+// Decided weights combine into decided weights: and/or of exact 0s and 1s are exact
+// (through a product they would be 1 +- 2^-47, and blend would mix both branches), and
+// a decided operand passes the other one through unchanged.
+template <class F, F (*Weight)(int, int), F (*And)(F, F), F (*Or)(F, F),
+          slrt_interval (*Range)(F)>
+void decidedWeightsStayDecided() {
+  F One = Weight(1, 0), Zero = Weight(0, 1), Half = Weight(0, 0);
+  auto isPoint = [](slrt_interval R, double V) { return R.lo == V && R.hi == V; };
+  EXPECT_TRUE(isPoint(Range(And(One, One)), 1.0));
+  EXPECT_TRUE(isPoint(Range(And(One, Zero)), 0.0));
+  EXPECT_TRUE(isPoint(Range(And(Zero, Half)), 0.0));
+  EXPECT_TRUE(isPoint(Range(Or(Zero, Zero)), 0.0));
+  EXPECT_TRUE(isPoint(Range(Or(One, Zero)), 1.0));
+  EXPECT_TRUE(isPoint(Range(Or(Half, One)), 1.0));
+  slrt_interval H = Range(Half), AH = Range(And(One, Half)), OH = Range(Or(Zero, Half));
+  EXPECT_EQ(AH.lo, H.lo);
+  EXPECT_EQ(AH.hi, H.hi);
+  EXPECT_LE(OH.lo, H.lo); // 1 - (1 - h): the two exact subtractions keep [0, 1]
+  EXPECT_GE(OH.hi, H.hi);
+  EXPECT_LE(OH.hi - OH.lo, 1.0 + 0x1p-40);
+}
+
+TEST(Tightness, DecidedWeightsStayDecided) {
+  decidedWeightsStayDecided<slrt_aa2, slrt_aa2_weight, slrt_aa2_and, slrt_aa2_or,
+                            slrt_aa2_range>();
+  decidedWeightsStayDecided<slrt_aa4, slrt_aa4_weight, slrt_aa4_and, slrt_aa4_or,
+                            slrt_aa4_range>();
+  decidedWeightsStayDecided<slrt_am4, slrt_am4_weight, slrt_am4_and, slrt_am4_or,
+                            slrt_am4_range>();
+}
+
 /// One row of the width table: a function on a range and the stated factors.
 struct WidthRow {
   const char *Fn;
