@@ -40,8 +40,6 @@
 #include "slrt/interval.h"
 #include "slrt/matrix.h"
 
-#include <string.h>
-
 #ifdef __cplusplus
 extern "C" {
 #endif

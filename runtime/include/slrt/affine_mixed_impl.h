@@ -93,38 +93,34 @@ static inline SLRT_AMK_T SLRT_AMK(scale)(SLRT_AMK_T a, double k) {
 static inline SLRT_AMK_T SLRT_AMK(divc)(SLRT_AMK_T a, double k) {
   return SLRT_AMK(make_)(SLRT_AMB(divc)(a.f, k), slrt_ia_div(a.h, slrt_ia_point(k)));
 }
-/* the bounded product the mixed product uses (affine.h may choose another
-   implementation of the same product) */
-#ifndef SLRT_AMB_MUL
-#define SLRT_AMB_MUL SLRT_AMB(mul)
-#endif
+/** True, with *p = a b, when the product of two doubles is that double exactly: fma
+ *  gives the exact residual a b - p when p is normal and not near underflow
+ *  (|p| >= 2^-900), so a zero residual means p = a b exactly. */
+static inline int SLRT_AMK(exact_product_)(double a, double b, double *p) {
+  *p = a * b;
+  return fabs(*p) >= 0x1p-900 && fabs(*p) <= DBL_MAX && fma(a, b, -*p) == 0.0;
+}
 /** a * b: the bounded product of the forms, the interval product of the hulls (an
  *  exact 0 times anything is 0 in both; an exact product of two point hulls is that
  *  point). The hulls rather than the mixed ranges:
  *  measured on wood, 1 % wider on average and one range query per operand cheaper. */
 static inline SLRT_AMK_T SLRT_AMK(mul)(SLRT_AMK_T a, SLRT_AMK_T b) {
+  double p;
   if ((a.h.lo == 0.0 && a.h.hi == 0.0) || (b.h.lo == 0.0 && b.h.hi == 0.0))
     return SLRT_AMK(const)(0.0);
-  /* Two exactly known values (point hulls) whose product is a double: the exact
-     point. fma gives the exact residual a b - p when p is normal and not near
-     underflow (|p| >= 2^-900), so a zero residual means p = a b exactly. */
-  if (a.h.lo == a.h.hi && b.h.lo == b.h.hi) {
-    double p = a.h.lo * b.h.lo;
-    if (fabs(p) >= 0x1p-900 && fabs(p) <= DBL_MAX && fma(a.h.lo, b.h.lo, -p) == 0.0)
-      return SLRT_AMK(const)(p);
-  }
-  return SLRT_AMK(make_)(SLRT_AMB_MUL(a.f, b.f), slrt_ia_mul(a.h, b.h));
+  /* two exactly known values (point hulls) whose product is a double: the exact point */
+  if (a.h.lo == a.h.hi && b.h.lo == b.h.hi && SLRT_AMK(exact_product_)(a.h.lo, b.h.lo, &p))
+    return SLRT_AMK(const)(p);
+  return SLRT_AMK(make_)(SLRT_AMB(mul)(a.f, b.f), slrt_ia_mul(a.h, b.h));
 }
 /** a * a: the bounded square of the form, the interval square of the hull (so the
  *  same rules as mul(a, a): exact 0, an exact square of a point hull). */
 static inline SLRT_AMK_T SLRT_AMK(sqr_form)(SLRT_AMK_T a) {
+  double p;
   if (a.h.lo == 0.0 && a.h.hi == 0.0)
     return SLRT_AMK(const)(0.0);
-  if (a.h.lo == a.h.hi) {
-    double p = a.h.lo * a.h.lo;
-    if (fabs(p) >= 0x1p-900 && fabs(p) <= DBL_MAX && fma(a.h.lo, a.h.lo, -p) == 0.0)
-      return SLRT_AMK(const)(p);
-  }
+  if (a.h.lo == a.h.hi && SLRT_AMK(exact_product_)(a.h.lo, a.h.lo, &p))
+    return SLRT_AMK(const)(p);
   return SLRT_AMK(make_)(SLRT_AMB(sqr_form)(a.f), slrt_ia_sqr(a.h));
 }
 /** A linear approximation applied to the form; the hull comes from the caller's hook
@@ -174,7 +170,6 @@ static inline SLRT_AMK_T SLRT_AMK(fresh)(SLRT_AMK_T a, int slot) {
 #undef SLRT_AAK_MIXED
 #undef SLRT_AAK_T
 #undef SLRT_AAK
-#undef SLRT_AMB_MUL
 #undef SLRT_AAK_T3
 #undef SLRT_AAK3
 
