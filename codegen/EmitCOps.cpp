@@ -478,6 +478,12 @@ void Emitter::openRangeLightSource(const ir::Op &O, const std::string &W) {
   std::string Angle = HasCone ? name(O.operand(Cone + 1)) : "-1.0";
   GlobalsWritten |= 1ul << globalId("L");
   line(std::string(Mode.TripleType) + " lightL;");
+  // L before this statement: the L of an earlier statement that admits a point, or
+  // the host's 0 where none does. Where this statement's admission is undecided, L
+  // after it is the blend of its L and this one (emitRangeLightOp), so over the area
+  // L contains, at every point, the L of the last statement that admits the point,
+  // which is what point mode delivers.
+  line(std::string(Mode.TripleType) + " lightL_before = st->g.L;");
   if (Illuminate) {
     GlobalsRead |= 1ul << globalId("Ps");
     line(std::string(Mode.FloatType) + " " + W + " = " + P + "illuminate_admit(st->g.Ps, " +
@@ -525,7 +531,10 @@ void Emitter::emitRangeLightOp(const ir::Op &O) {
   for (unsigned I = 0; I < Iter.size(); ++I)
     line(Iter[I].Name + " = " + blendExpr(W, Iter[I].Ty, Iter[I].Name, Before[I].Name) +
          ";");
-  if (Iter.empty())
+  if (O.code() != OpCode::Illuminance)
+    line("st->g.L = " + std::string(Mode.Prefix) + "v3_blend(" + W +
+         ", st->g.L, lightL_before);");
+  else if (Iter.empty())
     line("(void)" + W + ";");
   --Indent;
   line("}");

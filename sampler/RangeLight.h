@@ -29,11 +29,11 @@
 // undecided lights that is 2^M evaluations; above MaxUndecidedLights the cell's
 // colour range is the whole real line.
 //
-// Limitation: a light shader with several illuminate / solar statements delivers,
-// in point mode, the L and Cl of the last statement that admits the point; over an
-// area L is that of the last statement that may admit, which need not contain the
-// L of a point admitted only by an earlier one. The example lights have one
-// statement each.
+// A light shader with several illuminate / solar statements delivers, in point
+// mode, the L of the last statement that admits the point; over an area each
+// statement of undecided admission blends its L with the L before it, as it
+// blends Cl, so L contains that L at every point (docs/sampler.md, "Several
+// illuminate / solar statements").
 //
 // Compiled AA lights use no slots beyond e_u and e_v (slc --aa-slots=none): the
 // surface shader gives slots 2..K-1 to values of its own, and a light's outputs

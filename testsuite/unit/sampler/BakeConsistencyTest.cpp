@@ -8,7 +8,10 @@
 // (runSampler, two threads); in every pixel and channel the Monte Carlo min and
 // max must lie inside the range bake's bounds (checkBakeConsistency, no
 // tolerance). Also for plastic lit by the compiled narrow spotlight (cone edge
-// across the sphere, sampler/RangeLight.h).
+// across the sphere, sampler/RangeLight.h), and for matte lit by the two-cone light
+// of issue 20 (two cone-limited illuminate statements, testsuite/lit/slsample/
+// Inputs/twolight.sl) at 64x64 in IA and in every AA policy: over an area its L
+// must contain the L of the last statement that admits each point.
 //
 // A shader slc refuses in a range mode is skipped with slc's reason (coverage of
 // the emitter, not a consistency result); a build that fails otherwise fails.
@@ -40,10 +43,16 @@ LoaderOptions options(const std::string &Mode) {
 struct BakeCase {
   std::string Path, Name, Mode;
   bool NarrowSpot = false;
+  /// The two-cone light (then AAPolicy and Res apply).
+  bool TwoCones = false;
+  std::string AAPolicy;
+  unsigned Res = 32;
 };
 
 [[maybe_unused]] void PrintTo(const BakeCase &C, std::ostream *OS) {
-  *OS << C.Name << " --mode=" << C.Mode << (C.NarrowSpot ? " + narrow spotlight" : "");
+  *OS << C.Name << " --mode=" << C.Mode << (C.NarrowSpot ? " + narrow spotlight" : "")
+      << (C.TwoCones ? " + two cones" : "")
+      << (C.AAPolicy.empty() ? "" : " --aa-policy=" + C.AAPolicy);
 }
 
 std::vector<BakeCase> bakeCases() {
@@ -61,6 +70,10 @@ std::vector<BakeCase> bakeCases() {
   std::string Plastic = std::string(SLC_SAMPLER_EXAMPLES) + "/plastic.sl";
   for (const char *Mode : {"aa", "ia"})
     Cases.push_back({Plastic, "plastic", Mode, true});
+  std::string Matte = std::string(SLC_SAMPLER_EXAMPLES) + "/matte.sl";
+  Cases.push_back({Matte, "matte", "ia", false, true, "", 64});
+  for (const char *Policy : {"mixed", "bounded", "full"})
+    Cases.push_back({Matte, "matte", "aa", false, true, Policy, 64});
   return Cases;
 }
 
@@ -74,7 +87,9 @@ TEST_P(BakeConsistencyTest, MonteCarloInsideRangeBake) {
   if ((*Point)->desc().kind != SLRT_SURFACE)
     GTEST_SKIP() << C.Name << " is not a surface shader";
   testing::internal::CaptureStderr();
-  auto Range = ShaderModule::load(C.Path, options(C.Mode));
+  LoaderOptions RO = options(C.Mode);
+  RO.AAPolicy = C.AAPolicy;
+  auto Range = ShaderModule::load(C.Path, RO);
   std::string Diags = testing::internal::GetCapturedStderr();
   if (!Range) {
     std::string Msg = llvm::toString(Range.takeError());
@@ -95,12 +110,20 @@ TEST_P(BakeConsistencyTest, MonteCarloInsideRangeBake) {
     ASSERT_TRUE(bool(L)) << llvm::toString(L.takeError());
     Sc.Lights.push_back(std::move(*L));
   }
+  if (C.TwoCones) {
+    Sc.Lights.clear();
+    auto L = loadCompiledLight(std::string(SLC_SAMPLER_TEST_INPUTS) + "/twolight.sl", {},
+                               options("point"), Sc, &(*Range)->desc(),
+                               /*AlsoPoint=*/true);
+    ASSERT_TRUE(bool(L)) << llvm::toString(L.takeError());
+    Sc.Lights.push_back(std::move(*L));
+  }
   ParamBlock PP = (*Point)->defaultParams(), RP = (*Range)->defaultParams();
   PointCompiledShader PointShader(**Point, PP, Sc);
   auto RangeShader = makeRangeShader(**Range, RP, Sc);
   ASSERT_TRUE(bool(RangeShader)) << llvm::toString(RangeShader.takeError());
   SamplerOptions Opts;
-  Opts.Width = Opts.Height = 32;
+  Opts.Width = Opts.Height = C.Res;
   Opts.Threads = 2;
   Opts.Progress = false;
   Opts.Seed = 5;
@@ -109,23 +132,26 @@ TEST_P(BakeConsistencyTest, MonteCarloInsideRangeBake) {
   SampleResult MCBake = runSampler(MC, Opts);
   ASSERT_EQ(RangeBake.Pixels.size(), MCBake.Pixels.size());
   BakeConsistency B = checkBakeConsistency(RangeBake, MCBake);
-  std::printf("bake %-16s %-2s%s: %llu pixels, %llu values, %llu violations, %llu NaN "
+  std::printf("bake %-16s %-2s%s%s%s: %llu pixels, %llu values, %llu violations, %llu NaN "
               "Monte Carlo values, %llu unbounded pixels\n",
               C.Name.c_str(), C.Mode.c_str(), C.NarrowSpot ? " + narrow spot" : "",
+              C.TwoCones ? " + two cones " : "", C.AAPolicy.c_str(),
               (unsigned long long)B.Pixels, (unsigned long long)B.Values,
               (unsigned long long)B.Violations, (unsigned long long)B.NaNValues,
               (unsigned long long)B.UnboundedPixels);
   for (const std::string &E : B.Examples)
     std::printf("  violation: %s\n", E.c_str());
-  EXPECT_EQ(B.Pixels, 32u * 32u);
-  EXPECT_EQ(B.Values, 32u * 32u * 3u);
+  EXPECT_EQ(B.Pixels, C.Res * C.Res);
+  EXPECT_EQ(B.Values, C.Res * C.Res * 3u);
   EXPECT_EQ(B.Violations, 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, BakeConsistencyTest, ::testing::ValuesIn(bakeCases()),
                          [](const ::testing::TestParamInfo<BakeCase> &I) {
                            return I.param.Name + "_" + I.param.Mode +
-                                  (I.param.NarrowSpot ? "_narrowspot" : "");
+                                  (I.param.NarrowSpot ? "_narrowspot" : "") +
+                                  (I.param.TwoCones ? "_twocones" : "") +
+                                  I.param.AAPolicy;
                          });
 
 /// The comparison is not vacuous: a range bake narrower than the Monte Carlo one
