@@ -290,10 +290,12 @@ void Emitter::emitLoop(const ir::Op &O) {
   std::vector<Target> Iter = declareIterArgs(O);
   line("for (;;) {");
   ++Indent;
-  emitRegion(O.region(0), nullptr);
   const ir::Op *Cond = O.region(0).terminator();
   const ir::Value *C = Cond->operand(0);
-  if (range() && C->isVarying()) {
+  bool Converted = range() && C->isVarying();
+  VaryingControl += Converted;
+  emitRegion(O.region(0), nullptr);
+  if (Converted) {
     // A converted loop (docs/range-passes.md): iterate while the weight that some
     // point still iterates may be nonzero.
     line("if (" + rangeOf(name(C)) + ".hi < 0.5)");
@@ -302,6 +304,7 @@ void Emitter::emitLoop(const ir::Op &O) {
   }
   line("  break;");
   emitRegion(O.region(1), &Iter);
+  VaryingControl -= Converted;
   --Indent;
   line("}");
   assignAll(Results, Iter);

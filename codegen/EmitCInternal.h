@@ -116,6 +116,15 @@ public:
   const std::vector<std::string> *CurResults = nullptr;
   unsigned long GlobalsRead = 0, GlobalsWritten = 0;
   bool NeedsDerivs = false, UsesLighting = false;
+  /// The light ops (illuminance, illuminate, solar) enclosing the op being emitted,
+  /// innermost last: a shifted read of L, Cl or Ol takes its value from them.
+  std::vector<const ir::Op *> LightOps;
+  /// Range modes: how many weighted ifs and converted loops (conditions that vary
+  /// over the area) enclose the op being emitted.
+  unsigned VaryingControl = 0;
+  /// The shifted L, Cl or Ol (stream.u/v of the per-light global Sym) read inside
+  /// the innermost light op, or "" after a diagnostic (emitAtRead).
+  std::string shiftedLightGlobal(const std::string &Sym, bool AtU, const ir::Type &T);
   /// Which reading of at_du / at_dv the body uses: stream.u/v (dd: the globals at
   /// the shifted points) or input.du/dv (ad: their partial derivatives).
   bool ReadsStreams = false, ReadsInputDerivs = false;

@@ -350,8 +350,9 @@ void Emitter::emitAggregate(const ir::Op &O) {
     else if (T0.isMatrix())
       define(O.result(), P + "m_comp(" + A + ", (int)" + I + ", (int)" +
                              name(O.operand(2)) + ")");
-    else if (Range)
-      define(O.result(), std::string(Mode.TriplePrefix) + "comp(" + A + ", (int)" + I + ")");
+    else if (Range) // an index outside 0..2 gives 0, as slrt_comp does in point mode
+      define(O.result(), "((unsigned)(int)" + I + " <= 2u ? " + Mode.TriplePrefix + "comp(" +
+                             A + ", (int)" + I + ") : " + P + "const(0.0))");
     else
       define(O.result(), P + "comp(" + A + ", (int)" + I + ")");
     return;
@@ -366,8 +367,10 @@ void Emitter::emitAggregate(const ir::Op &O) {
     if (T0.isArray())
       line(R + ".a[" + clampIndex(I, T0.ArrayLen) + "] = " + X + ";");
     else if (Range)
-      line("switch (" + clampIndex(I, 3) + ") { case 0: " + R + ".x = " + X + "; break; " +
-           "case 1: " + R + ".y = " + X + "; break; default: " + R + ".z = " + X + "; }");
+      // An index outside 0..2 changes nothing, as slrt_setcomp in point mode.
+      line("switch ((int)" + I + ") { case 0: " + R + ".x = " + X + "; break; " +
+           "case 1: " + R + ".y = " + X + "; break; case 2: " + R + ".z = " + X +
+           "; break; default: break; }");
     else if (T0.isMatrix())
       line("(void)" + P + "m_setcomp(&" + R + ", (int)" + I + ", (int)" +
            name(O.operand(2)) + ", " + name(O.operand(3)) + ");");
@@ -504,6 +507,14 @@ void Emitter::openRangeLightSource(const ir::Op &O, const std::string &W) {
 /// itself) that may be admitted; when the admission is undecided, each iteration
 /// argument becomes the blend of its value with and without this light.
 void Emitter::emitRangeLightOp(const ir::Op &O) {
+  // Under a varying condition illuminate / solar runs at some points of the area
+  // and not at others, and its L, written to the state, is no result the weighted
+  // if or the converted loop blends; its admission would also claim points the
+  // condition excludes. Refused rather than unsound (docs/sampler.md).
+  if (VaryingControl && O.code() != OpCode::Illuminance)
+    return fail(std::string(O.code() == OpCode::Illuminate ? "illuminate" : "solar") +
+                " under a condition that varies over the area (a varying if or loop) is "
+                "not supported in " + Mode.Name + " mode");
   UsesLighting = true;
   std::vector<Target> Results = declareResults(O);
   line("{");
@@ -525,7 +536,9 @@ void Emitter::emitRangeLightOp(const ir::Op &O) {
     Before.push_back({T.Name + "_before", T.Ty});
     line(cType(T.Ty) + " " + T.Name + "_before = " + T.Name + ";");
   }
+  LightOps.push_back(&O);
   emitRegion(O.region(0), &Iter);
+  LightOps.pop_back();
   line("if (!(" + rangeOf(W) + ".lo > 0.5)) {");
   ++Indent;
   for (unsigned I = 0; I < Iter.size(); ++I)
@@ -561,7 +574,9 @@ void Emitter::emitLightOp(const ir::Op &O) {
     openIlluminance(O);
   else
     openLightSource(O);
+  LightOps.push_back(&O);
   emitRegion(O.region(0), &Iter);
+  LightOps.pop_back();
   --Indent;
   line("}");
   assignAll(Results, Iter);
@@ -592,9 +607,85 @@ void Emitter::emitAtRead(const ir::Op &O, const ir::Op &Def, bool AtU) {
   int Id = globalId(Def.symbol());
   if (Id >= 0)
     GlobalsShifted |= 1ul << Id;
+  const std::string &Sym = Def.symbol();
+  if (Sym == "L" || Sym == "Cl" || Sym == "Ol") {
+    std::string E = shiftedLightGlobal(Sym, AtU, O.result()->type());
+    if (!E.empty())
+      define(O.result(), E);
+    return;
+  }
   std::string Field =
       std::string("st->") + (AtU ? "at_du" : "at_dv") + "->" + Def.symbol();
   define(O.result(), globalRead(Field, Def.symbol(), O.result()->type()));
+}
+
+/// The per-light globals at the shifted points, read where Du / Dv / ... of them are
+/// taken, which is inside a light op:
+///   - in an illuminance body (surface, volume shaders): the light's L and Cl at the
+///     shifted points, which the host puts in the light (at_du_L, at_du_Cl, ...:
+///     slrt/shading.h, slrt/abi.h); Ol is 1 for every light at every point;
+///   - in an illuminate(pos, ...) body (light shaders): L = Ps - pos at the shifted
+///     Ps (at_du->Ps, which the host supplies), pos being uniform; in a solar(axis,
+///     ...) body L is the uniform axis. An assignment to L in the light shader would
+///     make L something else, and is refused here (a diagnostic). Cl and Ol of a
+///     light shader are its own variables: their derivatives never read at_du.
+/// Under -deriv=ad (input.du/dv) the same rules give the derivatives: dL/du =
+/// dPs/du inside illuminate (at_du->Ps holds dPs/du then), 0 inside solar. The ad
+/// expansion reads no input derivative of L, Cl or Ol in surface and volume shaders:
+/// it makes them unbounded (passes/DerivativeExpansionAD.cpp).
+std::string Emitter::shiftedLightGlobal(const std::string &Sym, bool AtU,
+                                        const ir::Type &T) {
+  const char *At = AtU ? "at_du" : "at_dv";
+  std::string P = range() ? Mode.TriplePrefix : std::string("slrt_v3_");
+  std::string Zero3 = range() ? P + "const(0.0, 0.0, 0.0)" : P + "splat(0.0)";
+  const ir::Op *Light = LightOps.empty() ? nullptr : LightOps.back();
+  if (!Light || (ReadsInputDerivs && Light->code() == OpCode::Illuminance)) {
+    fail("the derivative of '" + Sym + "' outside an illuminance, illuminate or solar "
+         "statement is not supported");
+    return "";
+  }
+  if (Light->code() == OpCode::Illuminance) {
+    if (Sym == "Ol")
+      return range() ? P + "const(1.0, 1.0, 1.0)" : P + "splat(1.0)";
+    return std::string("lt->") + At + "_" + Sym;
+  }
+  if (Sym != "L") {
+    fail("the derivative of the global '" + Sym + "' of a light shader is not "
+         "supported (read it into a variable first)");
+    return "";
+  }
+  bool WritesL = false;
+  const_cast<ir::Func &>(F).walk([&](ir::Op &X) { // walk only reads here
+    WritesL |= X.code() == OpCode::StoreGlobal && X.symbol() == "L";
+  });
+  if (WritesL) {
+    fail("the derivative of L in a light shader that assigns to L is not supported");
+    return "";
+  }
+  if (Light->code() == OpCode::Solar) {
+    if (Light->numFixedOperands() == 0)
+      return Zero3;
+    const ir::Value *Axis = Light->operand(0);
+    if (Axis->isVarying()) {
+      fail("the derivative of L in a solar statement with a varying axis is not "
+           "supported");
+      return "";
+    }
+    if (ReadsInputDerivs) // -deriv=ad: the derivative of a uniform axis
+      return Zero3;
+    return range() ? lift(Axis) : name(Axis);
+  }
+  const ir::Value *Pos = Light->operand(0);
+  if (Pos->isVarying()) {
+    fail("the derivative of L in an illuminate statement with a varying position is "
+         "not supported");
+    return "";
+  }
+  GlobalsShifted |= 1ul << globalId("Ps");
+  (void)T;
+  if (ReadsInputDerivs) // -deriv=ad: dL/du = dPs/du, pos being uniform
+    return std::string("st->") + At + "->Ps";
+  return P + "sub(st->" + At + "->Ps, " + (range() ? lift(Pos) : name(Pos)) + ")";
 }
 
 /// -deriv=ad: the partial derivative d/du or d/dv of a global, which the host puts

@@ -144,6 +144,7 @@ void Emitter::emitWeightedIf(const ir::Op &O) {
   line("{");
   ++Indent;
   line("slrt_interval " + W + " = " + rangeOf(C) + ";");
+  ++VaryingControl;
   if (holdsWeightedIf(O.region(0)) || holdsWeightedIf(O.region(1))) {
     emitWeightedIfFlags(O, W);
   } else {
@@ -167,6 +168,7 @@ void Emitter::emitWeightedIf(const ir::Op &O) {
     --Indent;
     line("}");
   }
+  --VaryingControl;
   --Indent;
   line("}");
   markUnusedResults(O);

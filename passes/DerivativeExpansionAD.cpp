@@ -171,8 +171,14 @@ private:
       return B.global(S == DU ? "dPdu" : "dPdv");
     if (G == "du" || G == "dv")
       return nullptr; // the steps are constant over the surface element
-    if (G == "L" || G == "Cl" || G == "Ol") // set per light by the light loop: the
-      return fallback(B, O, "the light global '" + G + "'"); // host has no derivative
+    // In a light shader L is Ps - pos inside illuminate (or solar's axis): its
+    // derivative is read as an input derivative, which the emitter forms from
+    // Ps's (codegen, shiftedLightGlobal). In surface and volume shaders the light
+    // loop sets L, Cl and Ol per light, and the host has no derivative of them.
+    if (G == "L" && F.kind() == FuncKind::Light)
+      return B.op(S == DU ? OpCode::InputDu : OpCode::InputDv, {O.result()});
+    if (G == "L" || G == "Cl" || G == "Ol")
+      return fallback(B, O, "the light global '" + G + "'");
     return B.op(S == DU ? OpCode::InputDu : OpCode::InputDv, {O.result()});
   }
 

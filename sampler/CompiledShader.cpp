@@ -78,6 +78,11 @@ static slrt_point_globals derivativeGlobals(const SurfaceGlobals<PointArith> &D)
   return R;
 }
 
+bool readsShiftedLights(const slrt_shader_desc &D) {
+  unsigned long LightBits = (1ul << SLRT_G_L) | (1ul << SLRT_G_Cl);
+  return D.needs_derivs && D.deriv_mode == 0 && (D.globals_shifted & LightBits);
+}
+
 std::array<double, 3> PointCompiledShader::shadePoint(double U, double V, double Du,
                                                       double Dv) const {
   return shadeOutputs(U, V, Du, Dv).Ci;
@@ -108,7 +113,7 @@ PointOutputs PointCompiledShader::shadeOutputs(double U, double V, double Du,
   thread_local std::vector<slrt_light_sample> Lights;
   Lights.clear();
   if (D.uses_lighting)
-    pointLightsInto(Sc, St.g.P, Lights);
+    pointLightsAt(Sc, U, V, Du, Dv, St.g.P, readsShiftedLights(D), Lights);
   St.lights.lights = Lights.data();
   St.lights.count = int(Lights.size());
   St.spaces = AbiSpaces.data();
@@ -126,11 +131,40 @@ PointCompiledLight::PointCompiledLight(std::shared_ptr<const ShaderModule> Modul
 
 std::string PointCompiledLight::name() const { return Module->desc().name; }
 
-bool PointCompiledLight::shadePoint(const slrt_vec3 &Ps, slrt_light_sample &Out) const {
+int PointCompiledLight::derivMode() const {
+  const slrt_shader_desc &D = Module->desc();
+  return D.needs_derivs ? D.deriv_mode : -1;
+}
+
+bool PointCompiledLight::shadePoint(const LightPoint &P, slrt_light_sample &Out) const {
   const slrt_shader_desc &D = Module->desc();
   slrt_point_state St;
   std::memset(&St, 0, sizeof(St));
-  St.g.Ps = Ps;
+  St.g.Ps = P.Ps;
+  St.g.du = P.Du;
+  St.g.dv = P.Dv;
+  // A light that takes derivatives reads Ps at the shifted points (dd) or its
+  // partial derivatives (ad); the other globals are as at the point (dd) or
+  // constant (ad: derivative 0).
+  slrt_point_globals AtDu, AtDv;
+  if (D.needs_derivs) {
+    std::memset(&AtDu, 0, sizeof(AtDu));
+    std::memset(&AtDv, 0, sizeof(AtDv));
+    if (D.deriv_mode == 1) {
+      AtDu.Ps = P.dPsdu;
+      AtDv.Ps = P.dPsdv;
+    } else {
+      AtDu.E = AtDv.E = v3(Eye);
+      AtDu.alpha = AtDv.alpha = 1.0;
+      AtDu.ncomps = AtDv.ncomps = 3.0;
+      AtDu.du = AtDv.du = P.Du;
+      AtDu.dv = AtDv.dv = P.Dv;
+      AtDu.Ps = P.PsAtDu;
+      AtDv.Ps = P.PsAtDv;
+    }
+    St.at_du = &AtDu;
+    St.at_dv = &AtDv;
+  }
   St.g.E = v3(Eye);
   St.g.alpha = 1.0;
   St.g.ncomps = 3.0;
@@ -145,14 +179,15 @@ bool PointCompiledLight::shadePoint(const slrt_vec3 &Ps, slrt_light_sample &Out)
   if (Directional)
     St.g.L = {NaN, NaN, NaN};
   D.eval(&St, privateCopy(Params));
-  if (Directional && std::isnan(St.g.L.x))
-    return false;
+  bool Reached = !(Directional && std::isnan(St.g.L.x));
+  if (!Reached)
+    St.g.L = {0, 0, 0};
   Out.isAmbient = !Directional;
   // Inside the light shader L points from the light to the surface.
   Out.L = {-St.g.L.x, -St.g.L.y, -St.g.L.z};
   Out.Cl = St.g.Cl;
   Out.category = nullptr;
-  return true;
+  return Reached;
 }
 
 } // namespace slc::sampler

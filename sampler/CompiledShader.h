@@ -9,7 +9,8 @@
 // and threads must not share them), and returns Ci.
 //
 // A compiled light shader becomes a LightShader (Scene.h): its entry point is
-// called with Ps = the surface point; L is negated into the surface's convention
+// called with Ps = the surface point (and, when it takes derivatives, at_du / at_dv
+// holding Ps at the shifted points or its partial derivatives: LightPoint); L is negated into the surface's convention
 // (surface to light); a light shader that does not write L (no illuminate or
 // solar) is an ambient light. A light whose illuminate / solar does not admit the
 // point (outside the cone: L left unwritten) does not reach it and is skipped, as
@@ -33,6 +34,11 @@ namespace slc::sampler {
 struct PointOutputs {
   std::array<double, 3> Ci, Oi;
 };
+
+/// Whether a surface shader of descriptor \p D reads L or Cl at the shifted points
+/// (divided differences of them inside illuminance): then its lights carry their
+/// values there (slrt_light_sample's at_du_L, ...).
+bool readsShiftedLights(const slrt_shader_desc &D);
 
 /// A point-mode surface shader over a scene.
 class PointCompiledShader : public PointShader {
@@ -60,7 +66,8 @@ class PointCompiledLight : public LightShader {
 public:
   PointCompiledLight(std::shared_ptr<const ShaderModule> Module, ParamBlock Params,
                      const Scene &Sc);
-  bool shadePoint(const slrt_vec3 &Ps, slrt_light_sample &Out) const override;
+  bool shadePoint(const LightPoint &P, slrt_light_sample &Out) const override;
+  int derivMode() const override;
   std::string name() const override;
 
 private:

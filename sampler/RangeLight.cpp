@@ -35,10 +35,6 @@ RangeLight::create(std::shared_ptr<const ShaderModule> Module, ParamBlock Params
   if (!D.eval_range)
     return error("light shader '" + Name + "' (" + Module->objectPath() +
                  ") has no range entry point (eval_range)");
-  if (D.needs_derivs)
-    return error("light shader '" + Name +
-                 "' uses derivatives; the sampler gives light shaders no derivative "
-                 "streams");
   return std::shared_ptr<const RangeLight>(
       new RangeLight(std::move(Module), std::move(Params)));
 }

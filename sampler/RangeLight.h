@@ -48,10 +48,12 @@
 #include "sampler/ShaderLoader.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -108,13 +110,16 @@ std::string rangeLightError(const Scene &Sc, const std::string &ArithName);
 /// Most lights of undecided admission per cell (2^this surface evaluations).
 constexpr unsigned MaxUndecidedLights = 4;
 
-/// The lights of one cell in range ABI form: those present over the whole cell,
-/// and those of undecided admission.
+/// The lights of one cell in range ABI form, in the scene's order (the order of
+/// point mode's light list, which an illuminance body may depend on): each present
+/// over the whole cell (Maybe false) or of undecided admission (Maybe true).
 template <class Types> struct CellLights {
-  std::vector<typename Types::Light> Sure, Maybe;
+  std::vector<typename Types::Light> Lights;
+  std::vector<bool> Maybe;
   /// The cell's colour cannot be bounded (non-point ambient Cl, too many
   /// undecided lights).
   bool Unbounded = false;
+  unsigned numMaybe() const { return unsigned(std::count(Maybe.begin(), Maybe.end(), true)); }
 };
 
 namespace detail {
@@ -143,12 +148,62 @@ inline slrt_interval hullKeepingNaN(slrt_interval A, slrt_interval B) {
 }
 } // namespace detail
 
-/// Adds the compiled light \p Light seen from the surface points \p Ps (range state
-/// type State of arithmetic A) to \p Out, as described at the top of this file.
+/// The surface over one cell as light shaders read it (LightPoint's range form):
+/// Ps and, for lights that take derivatives, Ps over the shifted cells (dd) or its
+/// partial derivatives over the cell (ad).
+template <class A> struct RangeLightPoint {
+  Vec3T<A> Ps;
+  std::optional<Vec3T<A>> PsAtDu, PsAtDv, dPsdu, dPsdv;
+  /// The surface's du and dv (the light's globals du, dv).
+  double Du = 0, Dv = 0;
+};
+
+/// Which derivative inputs the scene's compiled range lights read (descriptor
+/// needs_derivs, deriv_mode).
+inline void lightDerivNeeds(const Scene &Sc, bool &DD, bool &AD) {
+  DD = AD = false;
+  for (const LightSpec &L : Sc.Lights)
+    if (L.LightKind == LightSpec::Kind::Shader && L.Range && L.Range->desc().needs_derivs) {
+      DD |= L.Range->desc().deriv_mode == 0;
+      AD |= L.Range->desc().deriv_mode == 1;
+    }
+}
+
+/// The cell \p C as the scene's lights read it; \p P is the surface's P over it
+/// when known (else it is evaluated).
+template <class A>
+RangeLightPoint<A> rangeLightPointAt(const Scene &Sc, const Cell &C, double Du, double Dv,
+                                     const Vec3T<A> *P = nullptr) {
+  bool DD, AD;
+  lightDerivNeeds(Sc, DD, AD);
+  RangeLightPoint<A> R{P ? *P : evaluateSurface<A>(Sc.Surf, C, Du, Dv).P, {}, {}, {}, {},
+                       Du, Dv};
+  if (DD) {
+    R.PsAtDu = evaluateSurface<A>(Sc.Surf, {C.U0, C.V0, C.HU, C.HV, C.OffU + Du, C.OffV},
+                                  Du, Dv).P;
+    R.PsAtDv = evaluateSurface<A>(Sc.Surf, {C.U0, C.V0, C.HU, C.HV, C.OffU, C.OffV + Dv},
+                                  Du, Dv).P;
+  }
+  if (AD) {
+    SurfaceDerivatives<A> SD = evaluateDerivatives<A>(Sc.Surf, C, Du, Dv);
+    R.dPsdu = SD.DU.P;
+    R.dPsdv = SD.DV.P;
+  }
+  return R;
+}
+
+/// One compiled light over a cell: its ABI light and its admission.
+template <class Types> struct RangeLightResult {
+  typename Types::Light Light;
+  enum { Absent, Sure, Maybe } Admission = Absent;
+  bool Unbounded = false; ///< an ambient light whose Cl is not a single point
+};
+
+/// Evaluates the compiled light \p Light over the surface cell \p At (range
+/// state type State of arithmetic A), as described at the top of this file.
 template <class A, class Types>
-void addRangeLight(const RangeLight &Light, const typename Types::Triple &Ps,
-                   const Scene &Sc, const std::vector<slrt_space> &Spaces,
-                   CellLights<Types> &Out) {
+RangeLightResult<Types> evalRangeLight(const RangeLight &Light, const RangeLightPoint<A> &At,
+                                       const Scene &Sc, const std::vector<slrt_space> &Spaces) {
   using Triple = typename Types::Triple;
   typename Types::State St;
   std::memset(&St, 0, sizeof(St));
@@ -156,31 +211,55 @@ void addRangeLight(const RangeLight &Light, const typename Types::Triple &Ps,
   St.g.P = St.g.N = St.g.Ng = St.g.I = St.g.dPdu = St.g.dPdv = Zero;
   St.g.Cs = St.g.Os = St.g.Ci = St.g.Oi = St.g.L = St.g.Cl = St.g.Ol = Zero;
   St.g.s = St.g.t = St.g.u = St.g.v = A::constant(0.0);
-  St.g.Ps = Ps;
+  St.g.Ps = detail::tripleOf<A, Triple>(At.Ps);
   St.g.E = detail::constantTriple<A, Triple>(Sc.Eye.x, Sc.Eye.y, Sc.Eye.z);
   St.g.alpha = A::constant(1.0);
   St.g.ncomps = 3.0;
+  St.g.du = At.Du;
+  St.g.dv = At.Dv;
   St.spaces = Spaces.data();
   St.num_spaces = int(Spaces.size());
   St.near_clip = 0.1;
   St.far_clip = 1000.0;
   St.light_admit = A::constant(0.0);
+  // A light that takes derivatives: at_du / at_dv hold Ps over the shifted cells
+  // (dd; the other globals as in the main state) or the partial derivatives of Ps
+  // over the cell (ad; the other globals constant: 0).
+  typename Types::Globals AtDu, AtDv;
+  const slrt_shader_desc &D = Light.desc();
+  if (D.needs_derivs) {
+    bool AD = D.deriv_mode == 1;
+    const std::optional<Vec3T<A>> &U = AD ? At.dPsdu : At.PsAtDu;
+    const std::optional<Vec3T<A>> &V = AD ? At.dPsdv : At.PsAtDv;
+    AtDu = AtDv = St.g;
+    if (AD) {
+      AtDu.E = AtDv.E = Zero;
+      AtDu.alpha = AtDv.alpha = A::constant(0.0);
+    }
+    // rangeLightPointAt computes them for every light of the scene that asks.
+    assert(U && V && "the light's derivative inputs were not computed");
+    AtDu.Ps = detail::tripleOf<A, Triple>(*U);
+    AtDv.Ps = detail::tripleOf<A, Triple>(*V);
+    St.at_du = &AtDu;
+    St.at_dv = &AtDv;
+  }
   const ParamBlock &P = Light.params();
   thread_local std::vector<std::max_align_t> Block;
   Block.resize(P.size() / sizeof(std::max_align_t) + 1);
   std::memcpy(Block.data(), P.data(), P.size());
-  Light.desc().eval_range(&St, Block.data());
-  typename Types::Light L;
+  D.eval_range(&St, Block.data());
+  RangeLightResult<Types> R;
+  typename Types::Light &L = R.Light;
   std::memset(&L, 0, sizeof(L));
   L.Cl = St.g.Cl;
   L.category = nullptr;
+  L.at_du_L = L.at_du_Cl = L.at_dv_L = L.at_dv_Cl = Zero;
   if (!Light.directional()) {
     L.L = Zero;
     L.isAmbient = 1;
-    if (!detail::isSinglePoint<A>(L.Cl))
-      Out.Unbounded = true;
-    Out.Sure.push_back(L);
-    return;
+    R.Unbounded = !detail::isSinglePoint<A>(L.Cl);
+    R.Admission = RangeLightResult<Types>::Sure;
+    return R;
   }
   // Inside the light shader L points from the light to the surface.
   L.L.x = A::neg(St.g.L.x);
@@ -189,30 +268,35 @@ void addRangeLight(const RangeLight &Light, const typename Types::Triple &Ps,
   L.isAmbient = 0;
   slrt_interval W = A::range(St.light_admit);
   if (W.hi < 0.5)
-    return; // reaches no point of the cell
-  if (W.lo > 0.5)
-    Out.Sure.push_back(L);
+    R.Admission = RangeLightResult<Types>::Absent; // reaches no point of the cell
+  else if (W.lo > 0.5)
+    R.Admission = RangeLightResult<Types>::Sure;
   else
-    Out.Maybe.push_back(L);
+    R.Admission = RangeLightResult<Types>::Maybe;
+  return R;
 }
 
-/// The scene's lights seen from the surface points \p Ps in arithmetic A: the
-/// built-in ones by evaluateBuiltinLight, the compiled ones by addRangeLight.
+/// The scene's lights over the cell \p C (the surface's P over it: \p P) in
+/// arithmetic A: the built-in ones by evaluateBuiltinLight, the compiled ones by
+/// evalRangeLight. With \p Shifted (the surface reads L or Cl at the shifted
+/// points: readsShiftedLights) every light also carries its L and Cl over the
+/// shifted cells (C.U0 + Du, C.V0) and (C.U0, C.V0 + Dv), on the same noise symbols:
+/// at_du_L, at_du_Cl, at_dv_L, at_dv_Cl (slrt/abi.h). Over a shifted cell a
+/// compiled light's L contains 0 where it does not reach a point (the host's
+/// initial L, blended: docs/sampler.md), as the point build's neighbour value is.
 template <class A, class Types>
-CellLights<Types> gatherCellLights(const Scene &Sc, const Vec3T<A> &Ps,
-                                   const std::vector<slrt_space> &Spaces) {
+CellLights<Types> gatherCellLights(const Scene &Sc, const Cell &C, double Du, double Dv,
+                                   const Vec3T<A> &P, const std::vector<slrt_space> &Spaces,
+                                   bool Shifted = false) {
   using Triple = typename Types::Triple;
   CellLights<Types> Out;
-  Triple PsT = detail::tripleOf<A, Triple>(Ps);
-  for (const LightSpec &L : Sc.Lights) {
-    if (L.LightKind == LightSpec::Kind::Shader) {
-      if (!L.Range) { // refused by rangeLightError before any cell is evaluated
-        Out.Unbounded = true;
-        continue;
-      }
-      addRangeLight<A, Types>(*L.Range, PsT, Sc, Spaces, Out);
-      continue;
-    }
+  RangeLightPoint<A> Main = rangeLightPointAt<A>(Sc, C, Du, Dv, &P);
+  std::optional<RangeLightPoint<A>> AtU, AtV;
+  if (Shifted) {
+    AtU = rangeLightPointAt<A>(Sc, {C.U0, C.V0, C.HU, C.HV, C.OffU + Du, C.OffV}, Du, Dv);
+    AtV = rangeLightPointAt<A>(Sc, {C.U0, C.V0, C.HU, C.HV, C.OffU, C.OffV + Dv}, Du, Dv);
+  }
+  auto Builtin = [&](const LightSpec &L, const Vec3T<A> &Ps) {
     LightSampleT<A> LS = evaluateBuiltinLight<A>(L, Ps);
     typename Types::Light B;
     std::memset(&B, 0, sizeof(B));
@@ -220,9 +304,43 @@ CellLights<Types> gatherCellLights(const Scene &Sc, const Vec3T<A> &Ps,
     B.Cl = detail::tripleOf<A, Triple>(LS.Cl);
     B.isAmbient = LS.IsAmbient;
     B.category = nullptr;
-    Out.Sure.push_back(B);
+    return B;
+  };
+  for (const LightSpec &L : Sc.Lights) {
+    typename Types::Light Light, LU, LV;
+    bool Maybe = false;
+    if (L.LightKind == LightSpec::Kind::Shader) {
+      if (!L.Range) { // refused by rangeLightError before any cell is evaluated
+        Out.Unbounded = true;
+        continue;
+      }
+      RangeLightResult<Types> R = evalRangeLight<A, Types>(*L.Range, Main, Sc, Spaces);
+      Out.Unbounded |= R.Unbounded;
+      if (R.Admission == RangeLightResult<Types>::Absent)
+        continue;
+      Maybe = R.Admission == RangeLightResult<Types>::Maybe;
+      Light = R.Light;
+      if (Shifted) {
+        LU = evalRangeLight<A, Types>(*L.Range, *AtU, Sc, Spaces).Light;
+        LV = evalRangeLight<A, Types>(*L.Range, *AtV, Sc, Spaces).Light;
+      }
+    } else {
+      Light = Builtin(L, Main.Ps);
+      if (Shifted) {
+        LU = Builtin(L, AtU->Ps);
+        LV = Builtin(L, AtV->Ps);
+      }
+    }
+    if (Shifted) {
+      Light.at_du_L = LU.L;
+      Light.at_du_Cl = LU.Cl;
+      Light.at_dv_L = LV.L;
+      Light.at_dv_Cl = LV.Cl;
+    }
+    Out.Lights.push_back(Light);
+    Out.Maybe.push_back(Maybe);
   }
-  if (Out.Maybe.size() > MaxUndecidedLights)
+  if (Out.numMaybe() > MaxUndecidedLights)
     Out.Unbounded = true;
   return Out;
 }
@@ -245,12 +363,13 @@ Outputs evalOverLights(const typename Types::State &Base, const CellLights<Types
   }
   thread_local std::vector<std::max_align_t> Block;
   std::vector<typename Types::Light> Lights;
-  unsigned Subsets = 1u << L.Maybe.size();
+  unsigned Subsets = 1u << L.numMaybe();
   for (unsigned Mask = 0; Mask < Subsets; ++Mask) {
-    Lights = L.Sure;
-    for (size_t I = 0; I < L.Maybe.size(); ++I)
-      if (Mask & (1u << I))
-        Lights.push_back(L.Maybe[I]);
+    // The sure lights and the undecided ones of this subset, in the scene's order.
+    Lights.clear();
+    for (size_t I = 0, M = 0; I < L.Lights.size(); ++I)
+      if (!L.Maybe[I] || (Mask & (1u << M++)))
+        Lights.push_back(L.Lights[I]);
     typename Types::State St = Base;
     St.lights = Lights.data();
     St.num_lights = int(Lights.size());

@@ -24,6 +24,7 @@
 #ifndef SLC_SAMPLER_RANGESHADER_H
 #define SLC_SAMPLER_RANGESHADER_H
 
+#include "sampler/CompiledShader.h"
 #include "sampler/RangeLight.h"
 #include "sampler/Sampler.h"
 #include "sampler/Scene.h"
@@ -133,7 +134,8 @@ public:
     // evaluations whose ranges are joined (sampler/RangeLight.h).
     CellLights<Types> Lights;
     if (D.uses_lighting)
-      Lights = gatherCellLights<A, Types>(Sc, S.Main.P, AbiSpaces);
+      Lights = gatherCellLights<A, Types>(Sc, C, Du, Dv, S.Main.P, AbiSpaces,
+                                          readsShiftedLights(D));
     St.spaces = AbiSpaces.data();
     St.num_spaces = int(AbiSpaces.size());
     St.near_clip = 0.1;

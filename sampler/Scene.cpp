@@ -15,6 +15,7 @@
 #include <glm/matrix.hpp>
 
 #include <cmath>
+#include <limits>
 
 namespace slc::sampler {
 
@@ -185,22 +186,98 @@ llvm::Expected<LightSpec> parseLightSpec(llvm::StringRef Text) {
   return L;
 }
 
+LightPoint LightPoint::at(const slrt_vec3 &Ps) {
+  double NaN = std::numeric_limits<double>::quiet_NaN();
+  slrt_vec3 N3 = {NaN, NaN, NaN};
+  return {Ps, N3, N3, N3, N3, 0, 0};
+}
+
+/// The built-in light \p L at the point \p P in point mode.
+static slrt_light_sample builtinPointLight(const LightSpec &L, const slrt_vec3 &P) {
+  slrt_light_sample S{};
+  LightSampleT<PointArith> B = evaluateBuiltinLight(L, Vec3T<PointArith>{P.x, P.y, P.z});
+  S.L = {B.L.X, B.L.Y, B.L.Z};
+  S.Cl = {B.Cl.X, B.Cl.Y, B.Cl.Z};
+  S.isAmbient = B.IsAmbient;
+  S.category = nullptr;
+  return S;
+}
+
 void pointLightsInto(const Scene &Sc, const slrt_vec3 &P,
                      std::vector<slrt_light_sample> &Out) {
   Out.clear();
-  Vec3T<PointArith> PP{P.x, P.y, P.z};
+  LightPoint LP = LightPoint::at(P);
   for (const LightSpec &L : Sc.Lights) {
-    slrt_light_sample S{};
     if (L.LightKind == LightSpec::Kind::Shader) {
-      if (L.Shader && L.Shader->shadePoint(P, S))
+      slrt_light_sample S{};
+      if (L.Shader && L.Shader->shadePoint(LP, S))
         Out.push_back(S);
       continue;
     }
-    LightSampleT<PointArith> B = evaluateBuiltinLight(L, PP);
-    S.L = {B.L.X, B.L.Y, B.L.Z};
-    S.Cl = {B.Cl.X, B.Cl.Y, B.Cl.Z};
-    S.isAmbient = B.IsAmbient;
-    S.category = nullptr;
+    Out.push_back(builtinPointLight(L, P));
+  }
+}
+
+static slrt_vec3 v3(const Vec3T<PointArith> &V) { return {V.X, V.Y, V.Z}; }
+
+LightPoint lightPointAt(const Scene &Sc, double U, double V, double Du, double Dv,
+                        const slrt_vec3 *P) {
+  bool DD = false, AD = false;
+  for (const LightSpec &L : Sc.Lights)
+    if (L.LightKind == LightSpec::Kind::Shader && L.Shader) {
+      DD |= L.Shader->derivMode() == 0;
+      AD |= L.Shader->derivMode() == 1;
+    }
+  auto PAt = [&](double X, double Y) {
+    return v3(evaluateSurface<PointArith>(Sc.Surf, {X, Y, 0, 0}, Du, Dv).P);
+  };
+  LightPoint R = LightPoint::at(P ? *P : PAt(U, V));
+  R.Du = Du;
+  R.Dv = Dv;
+  if (DD) {
+    R.PsAtDu = PAt(U + Du, V);
+    R.PsAtDv = PAt(U, V + Dv);
+  }
+  if (AD) {
+    SurfaceDerivatives<PointArith> SD =
+        evaluateDerivatives<PointArith>(Sc.Surf, {U, V, 0, 0}, Du, Dv);
+    R.dPsdu = v3(SD.DU.P);
+    R.dPsdv = v3(SD.DV.P);
+  }
+  return R;
+}
+
+void pointLightsAt(const Scene &Sc, double U, double V, double Du, double Dv,
+                   const slrt_vec3 &P, bool Shifted, std::vector<slrt_light_sample> &Out) {
+  Out.clear();
+  LightPoint Main = lightPointAt(Sc, U, V, Du, Dv, &P);
+  LightPoint AtU = Main, AtV = Main;
+  if (Shifted) {
+    AtU = lightPointAt(Sc, U + Du, V, Du, Dv);
+    AtV = lightPointAt(Sc, U, V + Dv, Du, Dv);
+  }
+  for (const LightSpec &L : Sc.Lights) {
+    slrt_light_sample S{}, SU{}, SV{};
+    if (L.LightKind == LightSpec::Kind::Shader) {
+      if (!L.Shader || !L.Shader->shadePoint(Main, S))
+        continue;
+      if (Shifted) {
+        L.Shader->shadePoint(AtU, SU);
+        L.Shader->shadePoint(AtV, SV);
+      }
+    } else {
+      S = builtinPointLight(L, Main.Ps);
+      if (Shifted) {
+        SU = builtinPointLight(L, AtU.Ps);
+        SV = builtinPointLight(L, AtV.Ps);
+      }
+    }
+    if (Shifted) {
+      S.at_du_L = SU.L;
+      S.at_du_Cl = SU.Cl;
+      S.at_dv_L = SV.L;
+      S.at_dv_Cl = SV.Cl;
+    }
     Out.push_back(S);
   }
 }

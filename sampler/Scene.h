@@ -49,14 +49,33 @@ namespace slc::sampler {
 
 class RangeLight; // sampler/RangeLight.h
 
+/// A surface point as a light shader reads it: Ps (current space) and, for a light
+/// shader that takes derivatives (descriptor needs_derivs), what its at_du / at_dv
+/// hold: Ps at (u + du, v) and (u, v + dv) when its deriv_mode is 0 (dd), dPs/du
+/// and dPs/dv when it is 1 (ad). The fields not computed are NaN.
+struct LightPoint {
+  slrt_vec3 Ps;
+  slrt_vec3 PsAtDu, PsAtDv, dPsdu, dPsdv;
+  /// The surface's du and dv (the light's globals du, dv: divided differences
+  /// divide by them).
+  double Du = 0, Dv = 0;
+  /// Ps alone (the derivative fields NaN).
+  static LightPoint at(const slrt_vec3 &Ps);
+};
+
 /// A light implemented by a compiled light shader (ShaderLoader provides one).
 class LightShader {
 public:
   virtual ~LightShader();
-  /// Evaluates the light for the surface point \p Ps (current space) in point mode:
-  /// fills Out.L (surface to light), Out.Cl and Out.isAmbient. Returns false when
-  /// the light does not reach the point (outside its cone): then it is skipped.
-  virtual bool shadePoint(const slrt_vec3 &Ps, slrt_light_sample &Out) const = 0;
+  /// Evaluates the light for the surface point \p P in point mode: fills Out.L
+  /// (surface to light), Out.Cl and Out.isAmbient. Returns false when the light
+  /// does not reach the point (outside its cone): then it is skipped, and Out
+  /// still holds what the light computed there (L = 0, Cl as the shader left it),
+  /// which a surface's divided differences of L and Cl read at shifted points.
+  virtual bool shadePoint(const LightPoint &P, slrt_light_sample &Out) const = 0;
+  /// What the light reads of P's derivative fields: -1 nothing, 0 the shifted Ps
+  /// (dd), 1 dPs/du and dPs/dv (ad).
+  virtual int derivMode() const { return -1; }
   /// Name for messages.
   virtual std::string name() const = 0;
 };
@@ -167,11 +186,25 @@ template <class A> Vec3T<A> incidentVector(const Scene &Sc, const Vec3T<A> &P) {
 }
 
 /// All lights of the scene seen from one surface point in point mode, as the
-/// ABI's slrt_light_sample (compiled light shaders included).
+/// ABI's slrt_light_sample (compiled light shaders included). A compiled light that
+/// takes derivatives gets NaN ones here: use pointLightsAt.
 std::vector<slrt_light_sample> pointLights(const Scene &Sc, const slrt_vec3 &P);
 /// The same into \p Out (cleared first; reusing it avoids an allocation per point).
 void pointLightsInto(const Scene &Sc, const slrt_vec3 &P,
                      std::vector<slrt_light_sample> &Out);
+
+/// The surface point (U, V) of \p Sc as its lights read it: Ps = P (\p P when
+/// given, else evaluated), and the derivative fields the scene's compiled lights
+/// ask for (LightShader::derivMode).
+LightPoint lightPointAt(const Scene &Sc, double U, double V, double Du, double Dv,
+                        const slrt_vec3 *P = nullptr);
+
+/// The lights reaching the surface point (U, V) (\p P: its position, as
+/// lightPointAt), with, when \p Shifted, every light's L and Cl at (U + Du, V) and
+/// (U, V + Dv) in at_du_L, at_du_Cl, at_dv_L, at_dv_Cl (slrt/shading.h): what a
+/// surface shader's divided differences of L and Cl inside illuminance read.
+void pointLightsAt(const Scene &Sc, double U, double V, double Du, double Dv,
+                   const slrt_vec3 &P, bool Shifted, std::vector<slrt_light_sample> &Out);
 
 } // namespace slc::sampler
 

@@ -73,6 +73,11 @@ struct Surface {
 /// A cell of the parameter domain: centre (U0, V0), half-widths (HU, HV).
 struct Cell {
   double U0, V0, HU, HV;
+  /// An offset added to the centre in the arithmetic (rounded as it rounds: IA
+  /// outward, AA into an error term, keeping u's coefficient HU on e_u): the
+  /// shifted cells of the derivative streams are (U0 + Du, V0) this way, so that
+  /// they contain the real shifted points even where U0 + Du is not a double.
+  double OffU = 0, OffV = 0;
 };
 
 /// The shading globals of one cell in arithmetic A.

@@ -127,6 +127,10 @@ SurfaceGlobals<A> evaluateSurface(const Surface &S, const Cell &C, double Du, do
   SurfaceGlobals<A> G;
   G.U = A::input(C.U0, C.HU, 0);
   G.V = A::input(C.V0, C.HV, 1);
+  if (C.OffU != 0)
+    G.U = A::addc(G.U, C.OffU);
+  if (C.OffV != 0)
+    G.V = A::addc(G.V, C.OffV);
   G.S = G.U;
   G.T = G.V;
   G.Du = Du;
@@ -162,9 +166,9 @@ SurfaceStreams<A> evaluateStreams(const Surface &S, const Cell &C, double Du, do
   SurfaceStreams<A> R;
   R.Main = evaluateSurface<A>(S, C, Du, Dv);
   if (Needs.ShiftU)
-    R.AtUPlusDu = evaluateSurface<A>(S, {C.U0 + Du, C.V0, C.HU, C.HV}, Du, Dv);
+    R.AtUPlusDu = evaluateSurface<A>(S, {C.U0, C.V0, C.HU, C.HV, C.OffU + Du, C.OffV}, Du, Dv);
   if (Needs.ShiftV)
-    R.AtVPlusDv = evaluateSurface<A>(S, {C.U0, C.V0 + Dv, C.HU, C.HV}, Du, Dv);
+    R.AtVPlusDv = evaluateSurface<A>(S, {C.U0, C.V0, C.HU, C.HV, C.OffU, C.OffV + Dv}, Du, Dv);
   return R;
 }
 

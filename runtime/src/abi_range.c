@@ -80,13 +80,20 @@ static const slrt_space *find_space_in(const slrt_space *spaces, int n, const ch
     s = P3##add(c, x);                                                                  \
     return wr.lo > 0.5 ? s : PFX##v3_blend(w, s, c);                                   \
   }                                                                                     \
+  /* Each ambient Cl is a single point (the host checks): their doubles summed in  \
+     the order of slrt_ambient give the point build's value exactly, where the     \
+     centre of a rounded-outward sum could be an ulp off it. */                      \
   slrt_vec3 PFX##ambient(const PFX##state *st) {                                        \
-    T3 c = PFX##zero3();                                                                \
+    slrt_vec3 c = {0.0, 0.0, 0.0};                                                      \
     int i;                                                                              \
     for (i = 0; i < st->num_lights; ++i)                                                \
-      if (st->lights[i].isAmbient)                                                      \
-        c = P3##add(c, st->lights[i].Cl);                                               \
-    return PFX##v3_centre(c);                                                           \
+      if (st->lights[i].isAmbient) {                                                    \
+        slrt_vec3 x = PFX##v3_centre(st->lights[i].Cl);                                 \
+        c.x = c.x + x.x;                                                                \
+        c.y = c.y + x.y;                                                                \
+        c.z = c.z + x.z;                                                                \
+      }                                                                                 \
+    return c;                                                                           \
   }                                                                                     \
   T PFX##light_in_cone(const PFX##light *light, T3 axis, double angle) {                \
     T d = P3##dot(light->L, axis);                                                      \

@@ -47,7 +47,7 @@ extern "C" {
 #endif
 
 /** Version of this interface; bumped on every incompatible change. */
-#define SLRT_ABI_VERSION 3
+#define SLRT_ABI_VERSION 4
 
 /** The RSL shader kinds. */
 typedef enum slrt_shader_kind {
@@ -258,6 +258,11 @@ int slrt_solar_admit(slrt_vec3 axis, double angle, slrt_vec3 *L);
     T3 L, Cl;                                                                           \
     int isAmbient;                                                                      \
     const char *category;                                                               \
+    /* The same light at the shifted points (u + du, v) and (u, v + dv), for a        \
+       surface's divided differences of L and Cl inside illuminance (descriptor     \
+       needs_derivs with deriv_mode 0 and L or Cl in globals_shifted); else unset.  \
+       As slrt_light_sample's (slrt/shading.h). */                                  \
+    T3 at_du_L, at_du_Cl, at_dv_L, at_dv_Cl;                                            \
   } PFX##light;                                                                           \
   typedef struct PFX##state {                                                             \
     PFX##globals g;                                                                       \
@@ -277,7 +282,7 @@ int slrt_solar_admit(slrt_vec3 axis, double angle, slrt_vec3 *L);
   T3 PFX##v3_blend(T w, T3 a, T3 b);                                                      \
   /** The centre of a triple that is a single point (E). */                            \
   slrt_vec3 PFX##v3_centre(T3 a);                                                         \
-  /** The centre of the sum of the ambient lights' Cl (RSL's uniform ambient()). */    \
+  /** The sum of the ambient lights' Cl, single points, as slrt_ambient sums them (RSL's uniform ambient()). */    \
   slrt_vec3 PFX##ambient(const PFX##state *st);                                             \
   T3 PFX##diffuse(const PFX##state *st, T3 n);                                              \
   /* roughness and size are uniform doubles: the exponent 1 / roughness is the      \

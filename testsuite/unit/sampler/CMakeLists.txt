@@ -3,7 +3,8 @@
 # textures against Monte Carlo point sampling.
 slc_add_unittest(sampler_tests
   SOURCES SurfaceTest.cpp SceneTest.cpp SamplerTest.cpp OutputTest.cpp
-          ShaderLoaderTest.cpp RangeLightTest.cpp BakeConsistencyTest.cpp
+          ShaderLoaderTest.cpp RangeLightTest.cpp RandomLightTest.cpp
+          BakeConsistencyTest.cpp
   LIBS slcSampler)
 # The loader tests build the hand-written ABI shaders of the slsample lit tests.
 target_compile_definitions(sampler_tests PRIVATE

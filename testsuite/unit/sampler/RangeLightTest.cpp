@@ -78,10 +78,11 @@ TEST(RangeLights, SpotlightAdmissionPerCell) {
       Cell C{(X + 0.5) / N, (Y + 0.5) / N, 0.5 / N, 0.5 / N};
       SurfaceGlobals<IntervalArith> G =
           evaluateSurface<IntervalArith>(Sc.Surf, C, 1.0 / N, 1.0 / N);
-      CellLights<Types> CL = gatherCellLights<IntervalArith, Types>(Sc, G.P, Spaces);
+      CellLights<Types> CL =
+          gatherCellLights<IntervalArith, Types>(Sc, C, 1.0 / N, 1.0 / N, G.P, Spaces);
       ASSERT_FALSE(CL.Unbounded);
-      ASSERT_LE(CL.Sure.size() + CL.Maybe.size(), 1u);
-      bool IsSure = CL.Sure.size() == 1, IsMaybe = CL.Maybe.size() == 1;
+      ASSERT_LE(CL.Lights.size(), 1u);
+      bool IsMaybe = CL.numMaybe() == 1, IsSure = CL.Lights.size() == 1 && !IsMaybe;
       Sure += IsSure;
       Maybe += IsMaybe;
       Absent += !IsSure && !IsMaybe;
