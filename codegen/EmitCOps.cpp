@@ -626,9 +626,9 @@ void Emitter::emitAtRead(const ir::Op &O, const ir::Op &Def, bool AtU) {
 ///     slrt/shading.h, slrt/abi.h); Ol is 1 for every light at every point;
 ///   - in an illuminate(pos, ...) body (light shaders): L = Ps - pos at the shifted
 ///     Ps (at_du->Ps, which the host supplies), pos being uniform; in a solar(axis,
-///     ...) body L is the uniform axis. An assignment to L in the light shader would
-///     make L something else, and is refused here (a diagnostic). Cl and Ol of a
-///     light shader are its own variables: their derivatives never read at_du.
+///     ...) body L is the uniform axis. (The lowering refuses assignments to L, so L
+///     is always that.) Cl and Ol of a light shader are its own variables: their
+///     derivatives never read at_du.
 /// Under -deriv=ad (input.du/dv) the same rules give the derivatives: dL/du =
 /// dPs/du inside illuminate (at_du->Ps holds dPs/du then), 0 inside solar. The ad
 /// expansion reads no input derivative of L, Cl or Ol in surface and volume shaders:
@@ -652,14 +652,6 @@ std::string Emitter::shiftedLightGlobal(const std::string &Sym, bool AtU,
   if (Sym != "L") {
     fail("the derivative of the global '" + Sym + "' of a light shader is not "
          "supported (read it into a variable first)");
-    return "";
-  }
-  bool WritesL = false;
-  const_cast<ir::Func &>(F).walk([&](ir::Op &X) { // walk only reads here
-    WritesL |= X.code() == OpCode::StoreGlobal && X.symbol() == "L";
-  });
-  if (WritesL) {
-    fail("the derivative of L in a light shader that assigns to L is not supported");
     return "";
   }
   if (Light->code() == OpCode::Solar) {

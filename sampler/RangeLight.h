@@ -27,7 +27,13 @@
 // arbitrary functions of L and Cl): the surface is evaluated once with and once
 // without the light and the colour ranges are joined (evalOverLights). With M
 // undecided lights that is 2^M evaluations; above MaxUndecidedLights the cell's
-// colour range is the whole real line.
+// colour range is the whole real line. Every evaluation sees its lights in the
+// scene's order, as point mode does (an illuminance body may depend on it).
+//
+// A light that takes derivatives gets at_du / at_dv (RangeLightPoint): Ps over the
+// shifted cells (dd) or dPs/du, dPs/dv over the cell (ad), and the surface's du, dv.
+// A surface that takes divided differences of L or Cl inside illuminance gets
+// every light's L and Cl over the shifted cells too (at_du_L, ...: gatherCellLights).
 //
 // A light shader with several illuminate / solar statements delivers, in point
 // mode, the L of the last statement that admits the point; over an area each

@@ -10,8 +10,8 @@
 // tolerance). Also for plastic lit by the compiled narrow spotlight (cone edge
 // across the sphere, sampler/RangeLight.h), and for matte lit by the two-cone light
 // of issue 20 (two cone-limited illuminate statements, testsuite/lit/slsample/
-// Inputs/twolight.sl) at 64x64 in IA and in every AA policy: over an area its L
-// must contain the L of the last statement that admits each point.
+// Inputs/twolight.sl) at 64x64 and 512x512 in IA and in every AA policy: over an
+// area its L must contain the L of the last statement that admits each point.
 //
 // A shader slc refuses in a range mode is skipped with slc's reason (coverage of
 // the emitter, not a consistency result); a build that fails otherwise fails.
@@ -71,9 +71,13 @@ std::vector<BakeCase> bakeCases() {
   for (const char *Mode : {"aa", "ia"})
     Cases.push_back({Plastic, "plastic", Mode, true});
   std::string Matte = std::string(SLC_SAMPLER_EXAMPLES) + "/matte.sl";
-  Cases.push_back({Matte, "matte", "ia", false, true, "", 64});
-  for (const char *Policy : {"mixed", "bounded", "full"})
-    Cases.push_back({Matte, "matte", "aa", false, true, Policy, 64});
+  // 64x64 and the paper's 512x512 (a few seconds each).
+  for (unsigned Res : {64u, 512u}) {
+    std::string Name = Res == 64 ? "matte" : "matte" + std::to_string(Res);
+    Cases.push_back({Matte, Name, "ia", false, true, "", Res});
+    for (const char *Policy : {"mixed", "bounded", "full"})
+      Cases.push_back({Matte, Name, "aa", false, true, Policy, Res});
+  }
   return Cases;
 }
 

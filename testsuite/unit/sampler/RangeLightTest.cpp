@@ -19,6 +19,8 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
+
 #include <cstdio>
 #include <random>
 
@@ -182,6 +184,78 @@ INSTANTIATE_TEST_SUITE_P(ExampleLights, LitSoundness, ::testing::ValuesIn(litCas
                                Ch = '_';
                            return N;
                          });
+
+std::string input(const std::string &Name) {
+  return std::string(SLC_SAMPLER_TEST_INPUTS) + "/" + Name + ".sl";
+}
+
+/// The derivatives are the right ones, not only contained: a light's own divided
+/// differences and forward-mode derivatives (derivlight.sl), and a surface's
+/// divided differences of L and Cl inside illuminance (derivsurf.sl), against the
+/// same formulas evaluated here from the surface's points.
+TEST(RangeLights, DerivativesInAndOfLightsAreTheRightOnes) {
+  Scene Sc = Scene::defaults();
+  const double U = 0.3, V = 0.6, Du = 1.0 / 64, Dv = 1.0 / 32;
+  auto PAt = [&](double X, double Y) {
+    SurfaceGlobals<PointArith> G = evaluateSurface<PointArith>(Sc.Surf, {X, Y, 0, 0}, Du, Dv);
+    return glm::dvec3(G.P.X, G.P.Y, G.P.Z);
+  };
+  glm::dvec3 From(-4, -4, 2), P = PAt(U, V), PU = PAt(U + Du, V), PV = PAt(U, V + Dv);
+  for (const char *Deriv : {"dd", "ad"}) {
+    LoaderOptions O = baseOptions();
+    O.Deriv = Deriv;
+    auto L = loadCompiledLight(input("derivlight"), {}, O, Sc, nullptr);
+    ASSERT_TRUE(bool(L)) << llvm::toString(L.takeError());
+    Scene Lit = Sc;
+    Lit.Lights = {*L};
+    slrt_vec3 Ps = {P.x, P.y, P.z};
+    LightPoint LP = lightPointAt(Lit, U, V, Du, Dv, &Ps);
+    slrt_light_sample S{};
+    ASSERT_TRUE(L->Shader->shadePoint(LP, S));
+    glm::dvec3 Want;
+    if (std::string(Deriv) == "dd") {
+      Want = {(PU.x - P.x) / Du, (PV.y - P.y) / Dv,
+              (glm::length(PU - From) - glm::length(P - From)) / Du};
+    } else {
+      SurfaceDerivatives<PointArith> SD =
+          evaluateDerivatives<PointArith>(Sc.Surf, {U, V, 0, 0}, Du, Dv);
+      glm::dvec3 dPdu(SD.DU.P.X, SD.DU.P.Y, SD.DU.P.Z), dPdv(SD.DV.P.X, SD.DV.P.Y, SD.DV.P.Z);
+      Want = {dPdu.x, dPdv.y, glm::dot(P - From, dPdu) / glm::length(P - From)};
+    }
+    EXPECT_NEAR(S.Cl.x, Want.x, 1e-9 * (1 + std::abs(Want.x))) << Deriv;
+    EXPECT_NEAR(S.Cl.y, Want.y, 1e-9 * (1 + std::abs(Want.y))) << Deriv;
+    EXPECT_NEAR(S.Cl.z, Want.z, 1e-9 * (1 + std::abs(Want.z))) << Deriv;
+    EXPECT_NE(S.Cl.x, 0.0);
+  }
+  // The surface's divided differences of L and Cl under the built-in point light
+  // (L = from - P, Cl = 25 / (L . L)) and under the compiled point light.
+  for (bool Compiled : {false, true}) {
+    Scene Lit = Sc;
+    if (Compiled) {
+      auto L = loadCompiledLight(PointLight.Path, PointLight.Assignments, baseOptions(), Sc,
+                                 nullptr);
+      ASSERT_TRUE(bool(L)) << llvm::toString(L.takeError());
+      Lit.Lights = {*L};
+    }
+    LoaderOptions O = baseOptions();
+    O.Mode = "point";
+    auto M = ShaderModule::load(input("derivsurf"), O);
+    ASSERT_TRUE(bool(M)) << llvm::toString(M.takeError());
+    EXPECT_TRUE(readsShiftedLights((*M)->desc()));
+    ParamBlock Params = (*M)->defaultParams();
+    PointCompiledShader Surf(**M, Params, Lit);
+    PointOutputs Out = Surf.shadeOutputs(U, V, Du, Dv);
+    auto Cl = [&](const glm::dvec3 &X) { return 25.0 / glm::dot(From - X, From - X); };
+    glm::dvec3 Want((From - PU).x - (From - P).x, (From - PV).z - (From - P).z,
+                    Cl(PU) - Cl(P));
+    Want.x /= Du;
+    Want.y /= Dv;
+    Want.z /= Du;
+    for (int I = 0; I < 3; ++I)
+      EXPECT_NEAR(Out.Ci[I], Want[I], 1e-9 * (1 + std::abs(Want[I])))
+          << (Compiled ? "compiled" : "built-in") << " light, channel " << I;
+  }
+}
 
 TEST(RangeLights, LightThatDoesNotBuildInTheRangeModeIsAClearError) {
   Scene Sc = Scene::defaults();
