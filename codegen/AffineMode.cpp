@@ -23,7 +23,7 @@ namespace {
 
 ModeDescriptor makeAffine(int Symbols, bool Mixed) {
   ModeDescriptor D;
-  D.Mode = passes::ArithMode::Affine;
+  D.Mode = ir::ArithMode::Affine;
   D.Name = "aa";
   D.AbiModeName = "SLRT_MODE_AA";
   D.Prefix = "slrt_aa_";

@@ -1,8 +1,7 @@
-# slcCodegen: the C emitter driven by arithmetic-mode descriptors (ModeDescriptor.h),
-# and the back end (lower -> verify -> emit) that the driver calls.
+# slcCodegen: the C emitter driven by arithmetic-mode descriptors (ModeDescriptor.h).
+# It reads the IR only (the driver, driver/Backend.h, runs it after the passes).
 add_library(slcCodegen STATIC
   AffineMode.cpp
-  Backend.cpp
   EmitC.cpp
   EmitCDescriptor.cpp
   EmitCOps.cpp
@@ -12,6 +11,5 @@ add_library(slcCodegen STATIC
   RangeTemplates.cpp
 )
 target_include_directories(slcCodegen PUBLIC ${CMAKE_SOURCE_DIR})
-# slcFrontend holds the lowering (frontend/Lower*.cpp), which needs slcIR.
-target_link_libraries(slcCodegen PUBLIC slcFrontend slcPasses slcIR slc_llvm)
+target_link_libraries(slcCodegen PUBLIC slcIR slc_llvm)
 target_compile_options(slcCodegen PRIVATE ${SLC_CXX_WARNINGS})

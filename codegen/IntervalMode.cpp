@@ -18,7 +18,7 @@ namespace {
 
 ModeDescriptor makeInterval() {
   ModeDescriptor D;
-  D.Mode = passes::ArithMode::Interval;
+  D.Mode = ir::ArithMode::Interval;
   D.Name = "ia";
   D.AbiModeName = "SLRT_MODE_IA";
   D.Prefix = "slrt_ia_";

@@ -23,7 +23,7 @@
 #ifndef SLC_CODEGEN_MODEDESCRIPTOR_H
 #define SLC_CODEGEN_MODEDESCRIPTOR_H
 
-#include "passes/Pipeline.h"
+#include "ir/ArithMode.h"
 
 #include "llvm/ADT/StringMap.h"
 #include "llvm/ADT/StringRef.h"
@@ -35,7 +35,7 @@ namespace codegen {
 
 /// Everything the emitter needs to know about one arithmetic mode.
 struct ModeDescriptor {
-  passes::ArithMode Mode;
+  ir::ArithMode Mode;
   /// "point", "ia", "aa".
   const char *Name;
   /// The value of slrt_arith_mode in the descriptor ("SLRT_MODE_POINT").
@@ -85,7 +85,7 @@ constexpr int DefaultAASymbols = 4;
 constexpr bool DefaultAAMixed = true;
 
 /// The descriptor of \p Mode (affine: the default slot count), or null.
-const ModeDescriptor *lookupMode(passes::ArithMode Mode);
+const ModeDescriptor *lookupMode(ir::ArithMode Mode);
 
 /// The op and builtin templates the interval and affine modes share (their
 /// prefixes differ): codegen/RangeTemplates.cpp.

@@ -242,7 +242,7 @@ void addTripleNoise(llvm::StringMap<std::string> &T) {
 
 ModeDescriptor makePoint() {
   ModeDescriptor D;
-  D.Mode = passes::ArithMode::Point;
+  D.Mode = ir::ArithMode::Point;
   D.Name = "point";
   D.AbiModeName = "SLRT_MODE_POINT";
   D.Prefix = "slrt_";
@@ -266,11 +266,11 @@ const ModeDescriptor &pointMode() {
   return D;
 }
 
-const ModeDescriptor *lookupMode(passes::ArithMode Mode) {
+const ModeDescriptor *lookupMode(ir::ArithMode Mode) {
   switch (Mode) {
-  case passes::ArithMode::Point: return &pointMode();
-  case passes::ArithMode::Interval: return &intervalMode();
-  case passes::ArithMode::Affine: return affineMode(DefaultAASymbols);
+  case ir::ArithMode::Point: return &pointMode();
+  case ir::ArithMode::Interval: return &intervalMode();
+  case ir::ArithMode::Affine: return affineMode(DefaultAASymbols);
   }
   return nullptr;
 }

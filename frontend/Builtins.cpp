@@ -27,7 +27,7 @@ struct RawRow {
 
 const RawRow RawRows[] = {
 #define SL_BUILTIN(Name, Sig, Cat, Attr) {#Name, Sig, #Cat, Attr},
-#include "frontend/Builtins.def"
+#include "ir/Builtins.def"
 };
 
 BaseType parseBaseType(llvm::StringRef S) {

@@ -1,6 +1,6 @@
 //===- DerivativeAnalysis.cpp - Which values need derivatives --------------===//
 //
-// The builtin table is frontend/Builtins.def expanded once into a small list of
+// The builtin table is ir/Builtins.def expanded once into a small list of
 // (name, parameter kinds, derivative attributes); the marking is a backward worklist
 // over the rules of DerivativeAnalysis.h.
 //
@@ -82,7 +82,7 @@ const std::vector<BuiltinDerivRow> &builtinRows() {
   static const std::vector<BuiltinDerivRow> Rows = [] {
     std::vector<BuiltinDerivRow> R;
 #define SL_BUILTIN(Name, Sig, Category, Attrs) R.push_back(parseRow(#Name, Sig, Attrs));
-#include "frontend/Builtins.def"
+#include "ir/Builtins.def"
     return R;
   }();
   return Rows;

@@ -12,7 +12,7 @@
 //   lists the marked values by name. `-force-derivs` marks every varying value (the
 //   upper bound, for tests of the expansion).
 // Algorithm:
-//   1. Seeds. Every `call @name(...)` is looked up in frontend/Builtins.def (read here
+//   1. Seeds. Every `call @name(...)` is looked up in ir/Builtins.def (read here
 //      with the X-macro; the builtin's name is the callee up to the first '.', so the
 //      lowering may append an overload suffix such as `noise.p`). The overloads whose
 //      fixed parameters fit the operands are selected (several: their union; none,

@@ -16,18 +16,6 @@
 namespace slc {
 namespace passes {
 
-bool parseArithMode(llvm::StringRef Name, ArithMode &Mode) {
-  if (Name == "point")
-    Mode = ArithMode::Point;
-  else if (Name == "ia")
-    Mode = ArithMode::Interval;
-  else if (Name == "aa")
-    Mode = ArithMode::Affine;
-  else
-    return false;
-  return true;
-}
-
 std::vector<std::string> pipelineFor(ArithMode Mode, bool AD) {
   std::vector<std::string> P = {"inline",           "uniformity", "constfold",
                                 "simplify-branches", "cse",        "dce",

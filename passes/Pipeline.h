@@ -9,6 +9,8 @@
 #ifndef SLC_PASSES_PIPELINE_H
 #define SLC_PASSES_PIPELINE_H
 
+#include "ir/ArithMode.h"
+
 #include "llvm/ADT/StringRef.h"
 
 #include <string>
@@ -17,11 +19,9 @@
 namespace slc {
 namespace passes {
 
-/// The arithmetic the emitted code evaluates in.
-enum class ArithMode { Point, Interval, Affine };
-
-/// Parses "point", "ia" or "aa"; false if unknown.
-bool parseArithMode(llvm::StringRef Name, ArithMode &Mode);
+/// The arithmetic modes (ir/ArithMode.h), spelled here as the passes see them.
+using ir::ArithMode;
+using ir::parseArithMode;
 
 /// The pass names to run for \p Mode, in order (the argument to
 /// PassManager::addPipeline when joined with commas). \p AD: derivatives by the

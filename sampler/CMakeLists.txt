@@ -11,15 +11,15 @@ add_library(slcSampler STATIC
   Sampler.cpp
   Scene.cpp
   Soundness.cpp
-  ShaderCompile.cpp
   ShaderLoader.cpp
   ShaderParams.cpp
   Surface.cpp)
 target_include_directories(slcSampler PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(slcSampler PUBLIC slrt slc_llvm PkgConfig::OIIO Threads::Threads
   ${CMAKE_DL_LIBS})
-# In-process .sl -> C (frontend, sema, lowering, passes, emitter).
-target_link_libraries(slcSampler PRIVATE slcCodegen)
+# In-process .sl -> C through the driver (driver/CompileFile.h, whose options the
+# loader's extend).
+target_link_libraries(slcSampler PUBLIC slcDriver)
 target_compile_options(slcSampler PRIVATE ${SLC_CXX_WARNINGS})
 # The shader loader builds emitted C against this build's runtime.
 target_compile_definitions(slcSampler PRIVATE

@@ -348,4 +348,9 @@ ShaderModule::load(const std::string &Path, const LoaderOptions &Opts) {
   return std::move(M);
 }
 
+llvm::Expected<std::string> compileInProcess(const std::string &SlPath,
+                                             const LoaderOptions &Opts) {
+  return driver::compileFileToC(SlPath, Opts);
+}
+
 } // namespace slc::sampler

@@ -7,9 +7,9 @@
 //   x.so   -> loaded as it is
 // then dlopen and the descriptor `slc_shader_<name>` of slrt/abi.h.
 //
-// The .sl -> C step runs in-process (compileInProcess: preprocess, parse, check,
-// codegen::compileToC -- the steps the compiler's drivers take; diagnostics go to
-// stderr in slc's format). With LoaderOptions::SlcPath set it instead runs that
+// The .sl -> C step runs in-process (compileInProcess, through the driver's
+// driver::compileFileToC: preprocess, parse, check, lower, passes, emit -- the
+// steps slc takes; diagnostics go to stderr in slc's format). With LoaderOptions::SlcPath set it instead runs that
 // compiler as a subprocess (`SLC --mode=M x.sl -o tmp.c`), e.g. to test a
 // different build of slc.
 //
@@ -40,6 +40,7 @@
 #ifndef SLC_SAMPLER_SHADERLOADER_H
 #define SLC_SAMPLER_SHADERLOADER_H
 
+#include "driver/CompileFile.h"
 #include "slrt/abi.h"
 
 #include "llvm/ADT/StringRef.h"
@@ -52,27 +53,16 @@
 
 namespace slc::sampler {
 
-/// Where the tools are and how to build.
-struct LoaderOptions {
-  /// "point", "ia" or "aa": passed to slc and checked against the descriptor.
-  std::string Mode = "point";
-  /// AA: "mixed", "bounded" or "full" (slc --aa-policy), and the slot count K
-  /// (--aa-symbols); empty / 0: slc's defaults.
-  std::string AAPolicy;
-  int AASymbols = 0;
-  /// AA bounded: "fanout" or "none" (slc --aa-slots); empty: slc's default. Light
-  /// shaders for range surfaces use "none" (sampler/RangeLight.h).
-  std::string AASlots;
-  /// Derivatives: "dd" (divided differences) or "ad" (slc --deriv=ad: forward
-  /// mode; the built descriptor's deriv_mode says which); empty: the process's
-  /// -deriv option (passes/DerivativeAnalysis.h, default dd).
-  std::string Deriv;
+/// Where the tools are and how to build. The compile options (Mode, AAPolicy,
+/// AASymbols, AASlots, Deriv, IncludeDirs, Defines) are the driver's
+/// (driver/CompileFile.h): Mode is also checked against the built descriptor;
+/// light shaders for range surfaces use AASlots "none" (sampler/RangeLight.h); an
+/// empty Deriv is the process's -deriv option (passes/DerivativeAnalysis.h).
+struct LoaderOptions : driver::FileCompileOptions {
   /// Compile .sl files with this slc binary (a subprocess) instead of in-process.
   std::string SlcPath;
   /// Extra arguments for a subprocess slc.
   std::vector<std::string> SlcArgs;
-  /// Preprocessor -I directories and -D macros (in-process compilation).
-  std::vector<std::string> IncludeDirs, Defines;
   /// clang for the emitted C; empty: the one slc was configured with.
   std::string ClangPath;
   /// Instruction set of the compiled C: "host" (the running CPU's level,

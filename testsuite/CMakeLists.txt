@@ -2,3 +2,11 @@
 # (runtime, sampler). `ctest --preset default` prints the summary line.
 add_subdirectory(unit)
 add_subdirectory(lit)
+
+# The layers of docs/architecture.md: no include against them, no cycle; and the
+# check itself catches a bad include.
+add_test(NAME layering
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check-layering.py
+          ${CMAKE_SOURCE_DIR})
+add_test(NAME layering-self-test
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check-layering.py --self-test)

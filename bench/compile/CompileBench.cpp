@@ -2,13 +2,13 @@
 //
 // For each of the paper's five shaders: preprocess once, then time, per
 // iteration, a fresh session's parse, semantic check, lowering, point pipeline
-// and C emission into a string (codegen::compileToC), i.e. everything slc does in
+// and C emission into a string (driver::compileToC), i.e. everything slc does in
 // process. Reported as time per compile.
 //
 //===----------------------------------------------------------------------===//
 
-#include "codegen/Backend.h"
-#include "frontend/Driver.h"
+#include "driver/Backend.h"
+#include "driver/Driver.h"
 #include "frontend/Sema.h"
 
 #include <benchmark/benchmark.h>
@@ -39,7 +39,7 @@ void compile(benchmark::State &State, const char *Name) {
     slc::SemaInfo Info;
     bool Ok = slc::parsePreprocessed(S, Text) &&
               slc::checkTranslationUnit(*S.TU, S.Diags, &Info) &&
-              slc::codegen::compileToC(*S.TU, Info, S.Diags, {}, Out);
+              slc::driver::compileToC(*S.TU, Info, S.Diags, {}, Out);
     if (!Ok) {
       State.SkipWithError("compilation failed");
       return;

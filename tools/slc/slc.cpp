@@ -1,15 +1,15 @@
 //===- tools/slc/slc.cpp - the slc command line ------------------------------===//
 //
 // Command-line parsing for slc with llvm::cl; all the work is slc::runDriver
-// (frontend/Driver.h). Options follow clang's spelling where one exists. The
+// (driver/Driver.h). Options follow clang's spelling where one exists. The
 // derivative and loop options live in the pass library (-deriv, -force-derivs,
 // -deriv-stats, -print-derivs, -loop-cap) and -stats in LLVM's; --help shows them
 // with slc's own.
 //
 //===----------------------------------------------------------------------===//
 
-#include "codegen/Backend.h"
-#include "frontend/Driver.h"
+#include "driver/Backend.h"
+#include "driver/Driver.h"
 
 #include "llvm/ADT/Statistic.h"
 #include "llvm/Config/llvm-config.h"
@@ -145,5 +145,5 @@ int main(int Argc, char **Argv) {
   Opts.DeferDerivatives = DeferDerivatives;
   // -stats is LLVM's own option (registered by the Support library); slc reads it.
   Opts.Stats = llvm::AreStatisticsEnabled();
-  return slc::runDriver(Opts, slc::codegen::runBackend);
+  return slc::runDriver(Opts, slc::driver::runBackend);
 }

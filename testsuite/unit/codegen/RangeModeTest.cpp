@@ -105,7 +105,7 @@ TEST(RangeModes, AffineDescriptorsPerSlotCount) {
     EXPECT_TRUE(M->isRange());
     EXPECT_STREQ(M->Prefix, "slrt_aa_");
   }
-  EXPECT_EQ(codegen::lookupMode(passes::ArithMode::Affine)->AASymbols,
+  EXPECT_EQ(codegen::lookupMode(ir::ArithMode::Affine)->AASymbols,
             codegen::DefaultAASymbols);
   EXPECT_EQ(codegen::intervalMode().AASymbols, -1);
   EXPECT_STREQ(codegen::intervalMode().FloatType, "slrt_interval");

@@ -2,12 +2,12 @@
 //
 // A small driver for the back end's lit tests until tools/slc takes the options
 // (--mode=point|ia|aa, -emit-ir, -o): preprocess, parse, check, then
-// codegen::compileToC. Usage: slc-be [--mode=M] [-emit-ir] [-I dir] [-o out] file.sl
+// driver::compileToC. Usage: slc-be [--mode=M] [-emit-ir] [-I dir] [-o out] file.sl
 //
 //===----------------------------------------------------------------------===//
 
-#include "codegen/Backend.h"
-#include "frontend/Driver.h"
+#include "driver/Backend.h"
+#include "driver/Driver.h"
 #include "frontend/Sema.h"
 
 #include "llvm/Support/FileSystem.h"
@@ -19,7 +19,7 @@ using namespace slc;
 
 int main(int Argc, char **Argv) {
   DriverOptions Opts;
-  codegen::BackendOptions BOpts;
+  driver::BackendOptions BOpts;
   std::string Out = "-";
   for (int I = 1; I < Argc; ++I) {
     std::string A = Argv[I];
@@ -67,7 +67,7 @@ int main(int Argc, char **Argv) {
     return 1;
   std::string Text;
   llvm::raw_string_ostream OS(Text);
-  if (!codegen::compileToC(*S.TU, Info, S.Diags, BOpts, OS))
+  if (!driver::compileToC(*S.TU, Info, S.Diags, BOpts, OS))
     return 1;
   std::error_code EC;
   llvm::raw_fd_ostream File(Out, EC, llvm::sys::fs::OF_Text);

@@ -1,4 +1,4 @@
-//===- codegen/Backend.cpp - Lower, optimise and emit a file ---------------===//
+//===- driver/Backend.cpp - Lower, optimise and emit a file ---------------===//
 //
 // The sequence behind `slc --mode=M file.sl`: lowering, the verifier (a failure
 // is an internal error, reported as a diagnostic), the mode's pass pipeline under
@@ -7,7 +7,7 @@
 //
 //===----------------------------------------------------------------------===//
 
-#include "codegen/Backend.h"
+#include "driver/Backend.h"
 
 #include "codegen/EmitC.h"
 #include "frontend/Lowering.h"
@@ -16,7 +16,9 @@
 #include "passes/DerivativeAnalysis.h"
 
 namespace slc {
-namespace codegen {
+namespace driver {
+
+using namespace codegen;
 
 /// One line of statistics about \p M; with \p Marked (derivatives still calls:
 /// -deriv=ad or -defer-derivatives, after lowering) also how many values carry
@@ -181,5 +183,5 @@ bool runBackend(CompilerSession &Session, const DriverOptions &Opts,
   return compileToC(*Session.TU, Session.Sema, Session.Diags, B, Out);
 }
 
-} // namespace codegen
+} // namespace driver
 } // namespace slc

@@ -1,30 +1,27 @@
-//===- sampler/ShaderCompile.cpp - .sl to C inside the process ------------===//
+//===- driver/CompileFile.cpp - .sl to C inside the process ---------------===//
 //
-// The in-process path from a .sl file to C text, through the slc libraries the
-// way the compiler's own drivers do it: preprocess (frontend/Driver.h), parse,
-// check (frontend/Sema.h), lower and emit (codegen/Backend.h). Diagnostics are
-// printed to stderr in slc's format (file:line:col, source line, caret).
+// See CompileFile.h.
 //
 //===----------------------------------------------------------------------===//
 
-#include "sampler/ShaderLoader.h"
+#include "driver/CompileFile.h"
 
-#include "codegen/Backend.h"
-#include "frontend/Driver.h"
+#include "driver/Backend.h"
+#include "driver/Driver.h"
 #include "frontend/Sema.h"
 #include "passes/DerivativeAnalysis.h"
 
 #include "llvm/Support/raw_ostream.h"
 
-namespace slc::sampler {
+namespace slc::driver {
 
 static llvm::Error makeError(const llvm::Twine &Msg) {
   return llvm::createStringError(llvm::inconvertibleErrorCode(), Msg);
 }
 
-llvm::Expected<std::string> compileInProcess(const std::string &SlPath,
-                                             const LoaderOptions &Opts) {
-  codegen::BackendOptions Backend;
+llvm::Expected<std::string> compileFileToC(const std::string &SlPath,
+                                           const FileCompileOptions &Opts) {
+  BackendOptions Backend;
   if (!passes::parseArithMode(Opts.Mode, Backend.Mode))
     return makeError("unknown mode '" + Opts.Mode + "' (point, ia or aa)");
   if (Opts.AASymbols)
@@ -64,10 +61,10 @@ llvm::Expected<std::string> compileInProcess(const std::string &SlPath,
     return Failed();
   std::string Text;
   llvm::raw_string_ostream OS(Text);
-  if (!codegen::compileToC(*Session.TU, Info, Session.Diags, Backend, OS))
+  if (!compileToC(*Session.TU, Info, Session.Diags, Backend, OS))
     return Failed();
   OS.flush();
   return Text;
 }
 
-} // namespace slc::sampler
+} // namespace slc::driver

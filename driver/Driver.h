@@ -1,4 +1,4 @@
-//===- frontend/Driver.h - the slc compilation pipeline ----------*- C++ -*-===//
+//===- driver/Driver.h - the slc compilation pipeline ----------*- C++ -*-===//
 //
 // What `slc` does with one input file, independent of command-line parsing (which
 // lives in tools/slc): preprocess, lex and parse, then check (semantic analysis),
@@ -10,8 +10,8 @@
 //
 //===----------------------------------------------------------------------===//
 
-#ifndef SLC_FRONTEND_DRIVER_H
-#define SLC_FRONTEND_DRIVER_H
+#ifndef SLC_DRIVER_DRIVER_H
+#define SLC_DRIVER_DRIVER_H
 
 #include "frontend/AST.h"
 #include "frontend/Sema.h"
@@ -46,7 +46,7 @@ struct DriverOptions {
   /// -ferror-limit=N (0 = no limit).
   unsigned ErrorLimit = 20;
 
-  // --- back end (lowering, passes, C emission; codegen/Backend.h) -------------
+  // --- back end (lowering, passes, C emission; driver/Backend.h) -------------
   /// --mode=point|ia|aa.
   std::string Mode = "point";
   /// --aa-policy=bounded|full (AA: fixed slots + error radius, or the paper's
@@ -77,7 +77,7 @@ class CompilerSession;
 
 /// The back end the driver runs after a successful check when no frontend-only
 /// option was given: writes C (or IR) for \p Opts to \p Out and returns false
-/// after reporting errors. tools/slc installs codegen::runBackend here, so the
+/// after reporting errors. tools/slc installs driver::runBackend here, so the
 /// frontend library does not depend on the code generator.
 using BackendFn = bool (*)(CompilerSession &Session, const DriverOptions &Opts,
                            llvm::raw_ostream &Out);
@@ -127,4 +127,4 @@ int runDriver(const DriverOptions &Opts, BackendFn Backend = nullptr);
 
 } // namespace slc
 
-#endif // SLC_FRONTEND_DRIVER_H
+#endif // SLC_DRIVER_DRIVER_H

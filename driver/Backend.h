@@ -1,4 +1,4 @@
-//===- codegen/Backend.h - Lower, optimise and emit a file -------*- C++ -*-===//
+//===- driver/Backend.h - Lower, optimise and emit a file --------*- C++ -*-===//
 //
 // The back half of slc in one call, used by the driver and by bench/compile:
 // AST (checked) -> IR (frontend/Lowering.h) -> verify -> the mode's pass pipeline
@@ -7,12 +7,12 @@
 //
 //===----------------------------------------------------------------------===//
 
-#ifndef SLC_CODEGEN_BACKEND_H
-#define SLC_CODEGEN_BACKEND_H
+#ifndef SLC_DRIVER_BACKEND_H
+#define SLC_DRIVER_BACKEND_H
 
 #include "frontend/AST.h"
 #include "frontend/Diagnostics.h"
-#include "frontend/Driver.h"
+#include "driver/Driver.h"
 #include "frontend/Sema.h"
 #include "passes/PassManager.h"
 #include "passes/Pipeline.h"
@@ -21,7 +21,7 @@
 #include "llvm/Support/raw_ostream.h"
 
 namespace slc {
-namespace codegen {
+namespace driver {
 
 /// What the back end should produce.
 struct BackendOptions {
@@ -51,11 +51,11 @@ struct BackendOptions {
   /// after lowering and after the pipeline to stderr.
   bool Stats = false;
   /// AA: the bounded policy's slot count K (2, 4, 8), or 0 for the full policy.
-  int AASymbols = DefaultAASymbols;
+  int AASymbols = codegen::DefaultAASymbols;
   /// AA: the mixed types (the bounded form of AASymbols plus an interval hull).
-  bool AAMixed = DefaultAAMixed;
+  bool AAMixed = codegen::DefaultAAMixed;
   /// AA bounded: how the slots after e_u and e_v are given out.
-  SlotPolicy AASlots = SlotPolicy::FanOut;
+  codegen::SlotPolicy AASlots = codegen::SlotPolicy::FanOut;
 };
 
 /// Lowers \p TU, verifies, runs the mode's pipeline (or Opts.Passes) and emits C
@@ -64,13 +64,13 @@ struct BackendOptions {
 bool compileToC(const TranslationUnit &TU, const SemaInfo &Info, DiagnosticsEngine &Diags,
                 const BackendOptions &Opts, llvm::raw_ostream &Out);
 
-/// The driver's back end (frontend/Driver.h BackendFn): maps the command-line
+/// The driver's back end (driver/Driver.h BackendFn): maps the command-line
 /// options to BackendOptions (--mode, --aa-policy, --aa-symbols, --aa-slots) and
 /// runs compileToC on the session's checked AST.
 bool runBackend(CompilerSession &Session, const DriverOptions &Opts,
                 llvm::raw_ostream &Out);
 
-} // namespace codegen
+} // namespace driver
 } // namespace slc
 
-#endif // SLC_CODEGEN_BACKEND_H
+#endif // SLC_DRIVER_BACKEND_H

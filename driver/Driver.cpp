@@ -1,10 +1,10 @@
-//===- frontend/Driver.cpp - the slc compilation pipeline --------------------===//
+//===- driver/Driver.cpp - the slc compilation pipeline --------------------===//
 //
 // Stage sequencing and output for one slc run.
 //
 //===----------------------------------------------------------------------===//
 
-#include "frontend/Driver.h"
+#include "driver/Driver.h"
 #include "frontend/ASTDump.h"
 #include "frontend/Lexer.h"
 #include "frontend/Parser.h"
