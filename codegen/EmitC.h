@@ -16,6 +16,7 @@
 #define SLC_CODEGEN_EMITC_H
 
 #include "codegen/ModeDescriptor.h"
+#include "ir/ArithConfig.h"
 #include "ir/IR.h"
 
 #include "llvm/Support/raw_ostream.h"
@@ -26,21 +27,19 @@
 namespace slc {
 namespace codegen {
 
-/// How the bounded affine policy gives out the slots after e_u and e_v.
-enum class SlotPolicy {
-  /// No value gets a slot: every approximation error goes into the error radius.
-  None,
-  /// The varying nonaffine float values outside loops with the largest fan-out
-  /// (docs/codegen.md, "Noise symbols").
-  FanOut
-};
+/// How the bounded affine policy gives out the slots after e_u and e_v
+/// (ir/ArithConfig.h): None, no value gets a slot and every approximation error
+/// goes into the error radius; FanOut, the varying nonaffine float values outside
+/// loops with the largest fan-out (docs/codegen.md, "Noise symbols").
+using ir::SlotPolicy;
 
 /// Options of one emission.
 struct EmitOptions {
-  SlotPolicy Slots = SlotPolicy::FanOut;
-  /// -deriv=ad: the descriptor's deriv_mode is 1 (at_du / at_dv are the partial
-  /// derivatives of the globals, read by `input.du` / `input.dv`).
-  bool DerivAD = false;
+  /// The arithmetic configuration (its mode and AA types are the descriptor's,
+  /// modeFor): the slot policy, and the derivative method (ad: the descriptor's
+  /// deriv_mode is 1, at_du / at_dv are the partial derivatives of the globals,
+  /// read by `input.du` / `input.dv`).
+  ir::ArithConfig Arith;
   /// When set, receives warnings (constructs emitted soundly but uselessly wide).
   std::vector<std::string> *Warnings = nullptr;
 };

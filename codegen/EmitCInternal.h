@@ -130,7 +130,7 @@ public:
   bool ReadsStreams = false, ReadsInputDerivs = false;
   /// The descriptor's deriv_mode: 1 (ad) when the body reads input derivatives, or
   /// under -deriv=ad when it reads no streams either.
-  bool derivModeAD() const { return ReadsInputDerivs || (Opts.DerivAD && !ReadsStreams); }
+  bool derivModeAD() const { return ReadsInputDerivs || (Opts.Arith.ad() && !ReadsStreams); }
 };
 
 /// Index of a shading global in slrt_global_id (ir/Globals.def order), or -1.

@@ -261,7 +261,7 @@ static void countAllUses(const ir::Region &R,
 }
 
 void Emitter::assignSlots() {
-  if (Mode.AASymbols <= 2 || Opts.Slots == SlotPolicy::None)
+  if (Mode.AASymbols <= 2 || Opts.Arith.Slots == SlotPolicy::None)
     return;
   llvm::DenseMap<const ir::Value *, unsigned> Uses;
   countAllUses(F.body(), Uses);

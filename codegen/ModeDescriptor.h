@@ -23,7 +23,7 @@
 #ifndef SLC_CODEGEN_MODEDESCRIPTOR_H
 #define SLC_CODEGEN_MODEDESCRIPTOR_H
 
-#include "ir/ArithMode.h"
+#include "ir/ArithConfig.h"
 
 #include "llvm/ADT/StringMap.h"
 #include "llvm/ADT/StringRef.h"
@@ -80,12 +80,14 @@ const ModeDescriptor &intervalMode();
 const ModeDescriptor *affineMode(int Symbols, bool Mixed = false);
 
 /// The default number of bounded affine slots (--aa-symbols).
-constexpr int DefaultAASymbols = 4;
-/// The default AA policy (--aa-policy): mixed (bounded forms plus interval hulls).
-constexpr bool DefaultAAMixed = true;
+constexpr int DefaultAASymbols = ir::ArithConfig::DefaultSymbols;
 
 /// The descriptor of \p Mode (affine: the default slot count), or null.
 const ModeDescriptor *lookupMode(ir::ArithMode Mode);
+
+/// The descriptor of configuration \p C (its mode, and in AA its policy and K),
+/// or null when there is none (a K other than 2, 4 or 8).
+const ModeDescriptor *modeFor(const ir::ArithConfig &C);
 
 /// The op and builtin templates the interval and affine modes share (their
 /// prefixes differ): codegen/RangeTemplates.cpp.

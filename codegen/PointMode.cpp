@@ -275,5 +275,11 @@ const ModeDescriptor *lookupMode(ir::ArithMode Mode) {
   return nullptr;
 }
 
+const ModeDescriptor *modeFor(const ir::ArithConfig &C) {
+  if (!C.affine())
+    return lookupMode(C.Mode);
+  return affineMode(C.abiSymbols(), C.mixed());
+}
+
 } // namespace codegen
 } // namespace slc

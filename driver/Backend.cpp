@@ -54,8 +54,9 @@ static bool runPipeline(ir::Module &M, const TranslationUnit &TU,
                         DiagnosticsEngine &Diags, const BackendOptions &Opts) {
   passes::PassManager PM(Opts.PassOptions);
   std::string Err;
-  std::string List =
-      Opts.Passes.empty() ? passes::pipelineString(Opts.Mode, Opts.DerivAD) : Opts.Passes;
+  std::string List = Opts.Passes.empty()
+                         ? passes::pipelineString(Opts.Arith.Mode, Opts.Arith.ad())
+                         : Opts.Passes;
   if (!PM.addPipeline(List, Err)) {
     Diags.error(TU.getLoc(), Err);
     return false;
@@ -63,13 +64,9 @@ static bool runPipeline(ir::Module &M, const TranslationUnit &TU,
   std::string ErrText;
   llvm::raw_string_ostream ErrOS(ErrText);
   llvm::raw_ostream &Dump = Opts.DumpStream ? *Opts.DumpStream : llvm::errs();
-  // The derivative passes read the process-wide options: set the expansion for
-  // this compilation only (the sampler compiles dd and ad builds in one process).
-  passes::DerivativeOptions &DOpts = passes::derivativeOptions();
-  bool SavedAD = DOpts.UseAD;
-  DOpts.UseAD = Opts.DerivAD;
+  // The passes read the configuration from the module (ir::Module::config).
+  M.setConfig(Opts.Arith);
   bool Ok = PM.run(M, Dump, ErrOS);
-  DOpts.UseAD = SavedAD;
   if (!Ok) {
     Diags.error(TU.getLoc(), "internal error: the IR failed verification during the "
                              "pipeline:\n" + ErrOS.str());
@@ -80,16 +77,14 @@ static bool runPipeline(ir::Module &M, const TranslationUnit &TU,
 
 bool compileToC(const TranslationUnit &TU, const SemaInfo &Info, DiagnosticsEngine &Diags,
                 const BackendOptions &Opts, llvm::raw_ostream &Out) {
-  const ModeDescriptor *Mode = Opts.Mode == passes::ArithMode::Affine
-                                   ? affineMode(Opts.AASymbols, Opts.AAMixed)
-                                   : lookupMode(Opts.Mode);
+  const ModeDescriptor *Mode = modeFor(Opts.Arith);
   if (!Mode && !Opts.EmitIR) {
-    Diags.error(TU.getLoc(), "--aa-symbols must be 2, 4 or 8 (got " +
-                                 std::to_string(Opts.AASymbols) + ")");
+    Diags.error(TU.getLoc(), "no emitter for " + Opts.Arith.str() +
+                                 " (--aa-symbols must be 2, 4 or 8)");
     return false;
   }
   LowerOptions LOpts;
-  LOpts.ExpandDerivatives = !Opts.DeferDerivatives && !Opts.DerivAD;
+  LOpts.ExpandDerivatives = !Opts.DeferDerivatives && !Opts.Arith.ad();
   std::unique_ptr<ir::Module> M = lowerTranslationUnit(TU, Info, Diags, LOpts);
   if (!M)
     return false;
@@ -125,8 +120,7 @@ bool compileToC(const TranslationUnit &TU, const SemaInfo &Info, DiagnosticsEngi
   std::string Err;
   std::vector<std::string> Warnings;
   EmitOptions EOpts;
-  EOpts.Slots = Opts.AASlots;
-  EOpts.DerivAD = Opts.DerivAD;
+  EOpts.Arith = Opts.Arith;
   EOpts.Warnings = &Warnings;
   const ir::Func &F = *M->funcs().front();
   if (!emitShaderC(F, *Mode, EOpts, Out, Err)) {
@@ -141,43 +135,22 @@ bool compileToC(const TranslationUnit &TU, const SemaInfo &Info, DiagnosticsEngi
 bool runBackend(CompilerSession &Session, const DriverOptions &Opts,
                 llvm::raw_ostream &Out) {
   BackendOptions B;
-  if (!passes::parseArithMode(Opts.Mode, B.Mode)) {
-    Session.Diags.error(llvm::SMLoc(), "unknown arithmetic mode '" + Opts.Mode +
-                                           "' (expected point, ia or aa)");
+  llvm::Expected<ir::ArithConfig> Arith = ir::ArithConfig::parse(
+      Opts.Mode, Opts.AAPolicy, Opts.AASymbols, Opts.AASlots, Opts.Deriv);
+  if (!Arith) {
+    Session.Diags.error(llvm::SMLoc(), llvm::toString(Arith.takeError()));
     return false;
   }
+  B.Arith = *Arith;
+  B.Arith.LoopCap = Opts.LoopCap;
   B.EmitIR = Opts.EmitIR;
   B.EmitIRUnopt = Opts.EmitIRUnopt;
-  if (Opts.AAPolicy == "full") {
-    B.AASymbols = 0;
-    B.AAMixed = false;
-  } else if (Opts.AAPolicy == "bounded" || Opts.AAPolicy == "mixed") {
-    B.AASymbols = Opts.AASymbols;
-    B.AAMixed = Opts.AAPolicy == "mixed";
-    if (B.AASymbols != 2 && B.AASymbols != 4 && B.AASymbols != 8) {
-      Session.Diags.error(llvm::SMLoc(), "--aa-symbols must be 2, 4 or 8 (got " +
-                                             std::to_string(Opts.AASymbols) + ")");
-      return false;
-    }
-  } else {
-    Session.Diags.error(llvm::SMLoc(), "unknown --aa-policy '" + Opts.AAPolicy +
-                                           "' (expected mixed, bounded or full)");
-    return false;
-  }
-  if (Opts.AASlots == "none") {
-    B.AASlots = SlotPolicy::None;
-  } else if (Opts.AASlots != "fanout") {
-    Session.Diags.error(llvm::SMLoc(), "unknown --aa-slots '" + Opts.AASlots +
-                                           "' (expected fanout or none)");
-    return false;
-  }
   B.Passes = Opts.Passes;
   B.PassOptions.PrintAfterAll = Opts.PrintAfterAll;
   B.PassOptions.PrintAfter = Opts.PrintAfter;
   B.PassOptions.VerifyEach = Opts.VerifyEach;
   B.Stats = Opts.Stats;
   B.DeferDerivatives = Opts.DeferDerivatives;
-  B.DerivAD = passes::derivativeOptions().UseAD; // -deriv=ad (a pass option)
   if (!Session.TU)
     return false;
   return compileToC(*Session.TU, Session.Sema, Session.Diags, B, Out);

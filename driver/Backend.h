@@ -25,7 +25,11 @@ namespace driver {
 
 /// What the back end should produce.
 struct BackendOptions {
-  passes::ArithMode Mode = passes::ArithMode::Point;
+  /// Mode, AA policy and K, slot policy, derivative method (ir/ArithConfig.h).
+  /// With ad derivatives the lowering leaves the derivative builtins as calls, the
+  /// pipeline's derivative-expansion runs the ad expansion, and the descriptor's
+  /// deriv_mode is 1 (at_du / at_dv hold the partial derivatives of the globals).
+  ir::ArithConfig Arith;
   /// Print the IR after the pipeline instead of C.
   bool EmitIR = false;
   /// Print the IR straight from the lowering (before any pass) instead of C.
@@ -39,23 +43,11 @@ struct BackendOptions {
   /// -defer-derivatives: leave the derivative builtins as calls for the
   /// derivative-expansion pass (which -passes= must then include).
   bool DeferDerivatives = false;
-  /// -deriv=ad: derivatives by forward-mode AD (passes/DerivativeExpansion.h) in
-  /// every mode. The lowering then leaves the derivative builtins as calls, the
-  /// pipeline's derivative-expansion runs the ad expansion, and the descriptor's
-  /// deriv_mode is 1 (at_du / at_dv hold the partial derivatives of the globals).
-  /// False (dd): today's divided differences, unchanged.
-  bool DerivAD = false;
   /// Run the IR verifier after lowering (always on in tests).
   bool Verify = true;
   /// Print IR statistics (ops, values, varying values, derivative stream reads)
   /// after lowering and after the pipeline to stderr.
   bool Stats = false;
-  /// AA: the bounded policy's slot count K (2, 4, 8), or 0 for the full policy.
-  int AASymbols = codegen::DefaultAASymbols;
-  /// AA: the mixed types (the bounded form of AASymbols plus an interval hull).
-  bool AAMixed = codegen::DefaultAAMixed;
-  /// AA bounded: how the slots after e_u and e_v are given out.
-  codegen::SlotPolicy AASlots = codegen::SlotPolicy::FanOut;
 };
 
 /// Lowers \p TU, verifies, runs the mode's pipeline (or Opts.Passes) and emits C
@@ -64,9 +56,9 @@ struct BackendOptions {
 bool compileToC(const TranslationUnit &TU, const SemaInfo &Info, DiagnosticsEngine &Diags,
                 const BackendOptions &Opts, llvm::raw_ostream &Out);
 
-/// The driver's back end (driver/Driver.h BackendFn): maps the command-line
-/// options to BackendOptions (--mode, --aa-policy, --aa-symbols, --aa-slots) and
-/// runs compileToC on the session's checked AST.
+/// The driver's back end (driver/Driver.h BackendFn): parses the arithmetic
+/// options (--mode, --aa-policy, --aa-symbols, --aa-slots, -deriv) into an
+/// ir::ArithConfig and runs compileToC on the session's checked AST.
 bool runBackend(CompilerSession &Session, const DriverOptions &Opts,
                 llvm::raw_ostream &Out);
 

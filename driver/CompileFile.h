@@ -11,6 +11,8 @@
 #ifndef SLC_DRIVER_COMPILEFILE_H
 #define SLC_DRIVER_COMPILEFILE_H
 
+#include "ir/ArithConfig.h"
+
 #include "llvm/Support/Error.h"
 
 #include <string>
@@ -29,8 +31,10 @@ struct FileCompileOptions {
   int AASymbols = 0;
   /// AA bounded: "fanout" or "none".
   std::string AASlots;
-  /// "dd" or "ad" (empty: the process's -deriv option).
+  /// "dd" or "ad" (empty: dd).
   std::string Deriv;
+  /// IA and AA: the loop cap (slc -loop-cap).
+  unsigned LoopCap = ir::ArithConfig::DefaultLoopCap;
   /// -I directories and -D macros for the preprocessor.
   std::vector<std::string> IncludeDirs, Defines;
 };

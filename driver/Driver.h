@@ -14,6 +14,7 @@
 #define SLC_DRIVER_DRIVER_H
 
 #include "frontend/AST.h"
+#include "ir/ArithConfig.h"
 #include "frontend/Sema.h"
 #include "frontend/Diagnostics.h"
 #include "frontend/Preprocessor.h"
@@ -56,6 +57,9 @@ struct DriverOptions {
   int AASymbols = 4;
   /// --aa-slots=fanout|none: how the bounded policy gives out slots 2..K-1.
   std::string AASlots = "fanout";
+  /// -deriv=dd|ad and -loop-cap=N (driver/ToolOptions.h).
+  std::string Deriv = "dd";
+  unsigned LoopCap = ir::ArithConfig::DefaultLoopCap;
   /// -emit-ir: print the IR after the pipeline instead of C.
   bool EmitIR = false;
   /// -emit-ir-unopt: print the IR straight from the lowering.

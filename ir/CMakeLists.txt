@@ -1,5 +1,6 @@
 # ir: the slc IR (IR.h states its semantics), Ops.def, builder, printer, parser, verifier.
 add_library(slcIR
+  ArithConfig.cpp
   ArithMode.cpp
   IR.cpp
   IRBuilder.cpp

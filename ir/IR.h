@@ -84,6 +84,8 @@
 #ifndef SLC_IR_IR_H
 #define SLC_IR_IR_H
 
+#include "ir/ArithConfig.h"
+
 #include "llvm/ADT/DenseMap.h"
 
 #include <algorithm>
@@ -412,8 +414,15 @@ public:
   const std::vector<std::unique_ptr<Func>> &funcs() const { return Funcs; }
   void eraseFunc(Func *F);
 
+  /// The arithmetic the module is compiled for (ir/ArithConfig.h): what the passes
+  /// read of the configuration (the derivative method, the loop cap). The driver
+  /// (or slc-opt) sets it; the IR text does not carry it.
+  const ArithConfig &config() const { return Config; }
+  void setConfig(const ArithConfig &C) { Config = C; }
+
 private:
   std::vector<std::unique_ptr<Func>> Funcs;
+  ArithConfig Config;
 };
 
 /// Information about a shading global from Globals.def.

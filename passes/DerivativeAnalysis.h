@@ -70,11 +70,11 @@
 namespace slc {
 namespace passes {
 
-/// Process-wide options of the derivative passes (set by slc / slc-opt flags
-/// -force-derivs, -deriv=dd|ad, -deriv-stats, -print-derivs, or by a driver).
+/// Process-wide debugging switches of the derivative passes (slc / slc-opt flags
+/// -force-derivs, -deriv-stats, -print-derivs). The derivative method itself is
+/// configuration: the module's ArithConfig (ir/ArithConfig.h).
 struct DerivativeOptions {
   bool ForceDerivs = false; ///< Mark every varying value.
-  bool UseAD = false;       ///< Expansion by forward-mode AD instead of dd.
   bool PrintStats = false;  ///< derivative-analysis prints the counts to stderr.
   bool PrintMarked = false; ///< derivative-analysis lists the marked values.
 };

@@ -13,7 +13,6 @@
 
 #include "ir/IRBuilder.h"
 
-#include "llvm/Support/CommandLine.h"
 #include "llvm/Support/raw_ostream.h"
 
 namespace slc {
@@ -22,17 +21,6 @@ namespace passes {
 using namespace ir;
 
 namespace {
-
-enum class DerivMode { DD, AD };
-llvm::cl::opt<DerivMode> DerivModeOpt(
-    "deriv",
-    llvm::cl::desc("Derivative expansion: dd (divided differences, default) or ad"),
-    llvm::cl::value_desc("dd|ad"), llvm::cl::init(DerivMode::DD),
-    llvm::cl::values(
-        clEnumValN(DerivMode::DD, "dd", "divided differences over du, dv (RenderMan)"),
-        clEnumValN(DerivMode::AD, "ad", "forward-mode automatic differentiation")),
-    llvm::cl::callback(
-        [](const DerivMode &M) { derivativeOptions().UseAD = M == DerivMode::AD; }));
 
 enum class Stream { U, V };
 
@@ -355,7 +343,7 @@ private:
 } // namespace
 
 bool expandDerivatives(Module &M) {
-  if (derivativeOptions().UseAD)
+  if (M.config().ad())
     return expandDerivativesAD(M);
   bool Changed = false;
   for (auto &F : M.funcs())

@@ -85,7 +85,7 @@
 namespace slc {
 namespace passes {
 
-/// Expands the derivatives of \p M (dd, or ad under derivativeOptions().UseAD);
+/// Expands the derivatives of \p M (dd, or ad when M.config().ad());
 /// returns whether anything changed.
 bool expandDerivatives(ir::Module &M);
 

@@ -10,7 +10,6 @@
 
 #include "ir/IRBuilder.h"
 
-#include "llvm/Support/CommandLine.h"
 
 #include <utility>
 
@@ -19,18 +18,7 @@ namespace passes {
 
 using namespace ir;
 
-LoopConversionOptions &loopConversionOptions() {
-  static LoopConversionOptions Opts;
-  return Opts;
-}
-
 namespace {
-
-llvm::cl::opt<unsigned, true> LoopCapOpt(
-    "loop-cap",
-    llvm::cl::desc(
-        "Iterations after which a loop on a range condition stops (default 64)"),
-    llvm::cl::location(loopConversionOptions().Cap));
 
 using Use = std::pair<Op *, unsigned>;
 
@@ -209,7 +197,7 @@ bool convertLoops(Module &M) {
       Op *C = L->region(0).terminator();
       if (!C || C->numOperands() != 1 || !C->operand(0)->isVarying())
         continue;
-      LoopConverter(*F, *L, loopConversionOptions().Cap).run();
+      LoopConverter(*F, *L, M.config().LoopCap).run();
       Changed = true;
     }
   }

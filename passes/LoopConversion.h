@@ -49,7 +49,8 @@
 //   body in the next iteration while a value that holds the old one is live
 //   (docs/range-passes.md: fresh symbols per iteration, or condense the carried
 //   forms at the back edge).
-// The cap is `-loop-cap=N` (default 64; loopConversionOptions()).
+// The cap is the module's ArithConfig::LoopCap (slc, slc-opt and slsample
+// `-loop-cap=N`, default 64).
 // Example (blue marble's octave loop, `scale > twice`), over an area where twice is
 //   in [0.1, 0.2]: scale is exactly 1, 0.5, 0.25, 0.125, 0.0625; the condition is
 //   surely true three times, undecided at 0.125 (turb_3 enters turb.done, %exited
@@ -65,12 +66,6 @@
 
 namespace slc {
 namespace passes {
-
-/// Options of loop conversion (slc-opt / slc flag -loop-cap=N).
-struct LoopConversionOptions {
-  unsigned Cap = 64; ///< Iterations after which a still-undecided loop stops.
-};
-LoopConversionOptions &loopConversionOptions();
 
 /// Converts every loop of \p M on a varying condition; returns whether any changed.
 bool convertLoops(ir::Module &M);

@@ -11,8 +11,6 @@
 
 #include "passes/Pipeline.h"
 
-#include "passes/DerivativeAnalysis.h"
-
 namespace slc {
 namespace passes {
 
@@ -45,19 +43,11 @@ std::vector<std::string> pipelineFor(ArithMode Mode, bool AD) {
   return P;
 }
 
-std::vector<std::string> pipelineFor(ArithMode Mode) {
-  return pipelineFor(Mode, derivativeOptions().UseAD);
-}
-
 std::string pipelineString(ArithMode Mode, bool AD) {
   std::string S;
   for (const std::string &Name : pipelineFor(Mode, AD))
     S += (S.empty() ? "" : ",") + Name;
   return S;
-}
-
-std::string pipelineString(ArithMode Mode) {
-  return pipelineString(Mode, derivativeOptions().UseAD);
 }
 
 } // namespace passes

@@ -29,12 +29,9 @@ using ir::parseArithMode;
 /// derivative-expansion too (the lowering leaves the derivative builtins as calls
 /// under ad in every mode; under dd it expands them itself).
 std::vector<std::string> pipelineFor(ArithMode Mode, bool AD);
-/// pipelineFor(Mode, derivativeOptions().UseAD) (the -deriv= option).
-std::vector<std::string> pipelineFor(ArithMode Mode);
 
 /// pipelineFor joined with commas.
 std::string pipelineString(ArithMode Mode, bool AD);
-std::string pipelineString(ArithMode Mode);
 
 } // namespace passes
 } // namespace slc

@@ -236,8 +236,10 @@ llvm::Expected<std::string> compileWithSlc(const std::string &SlPath,
     Args.push_back("--aa-symbols=" + std::to_string(Opts.AASymbols));
   if (!Opts.AASlots.empty())
     Args.push_back("--aa-slots=" + Opts.AASlots);
-  if (!Opts.Deriv.empty())
+  if (!Opts.Deriv.empty() && Opts.Deriv != "dd") // slc's default is dd
     Args.push_back("--deriv=" + Opts.Deriv);
+  if (Opts.LoopCap != ir::ArithConfig::DefaultLoopCap)
+    Args.push_back("--loop-cap=" + std::to_string(Opts.LoopCap));
   Args.insert(Args.end(), Opts.SlcArgs.begin(), Opts.SlcArgs.end());
   Args.insert(Args.end(), {SlPath, "-o", Out});
   auto RC = run(Slc, Args, std::nullopt); // diagnostics pass through to stderr

@@ -57,7 +57,7 @@ namespace slc::sampler {
 /// AASymbols, AASlots, Deriv, IncludeDirs, Defines) are the driver's
 /// (driver/CompileFile.h): Mode is also checked against the built descriptor;
 /// light shaders for range surfaces use AASlots "none" (sampler/RangeLight.h); an
-/// empty Deriv is the process's -deriv option (passes/DerivativeAnalysis.h).
+/// empty Deriv is dd.
 struct LoaderOptions : driver::FileCompileOptions {
   /// Compile .sl files with this slc binary (a subprocess) instead of in-process.
   std::string SlcPath;

@@ -9,6 +9,7 @@
 //
 //===----------------------------------------------------------------------===//
 
+#include "driver/ToolOptions.h"
 #include "ir/Interpreter.h"
 #include "ir/Parser.h"
 #include "ir/Printer.h"
@@ -79,6 +80,8 @@ bool reportVerifier(const ir::Module &M, SourceMgr &SM, const ir::OpLocMap *Locs
   return Errs.empty();
 }
 
+const driver::ToolArithOptions &ArithOpts() { return driver::toolArithOptions(Category); }
+
 bool buildPasses(passes::PassManager &PM) {
   std::string Err;
   if (!Pipeline.empty()) {
@@ -87,7 +90,9 @@ bool buildPasses(passes::PassManager &PM) {
       fail("unknown mode '" + Pipeline + "' (expected point, ia or aa)");
       return false;
     }
-    if (!PM.addPipeline(passes::pipelineString(Mode), Err)) {
+    if (!PM.addPipeline(passes::pipelineString(Mode, ArithOpts().deriv() ==
+                                                         ir::DerivMethod::AD),
+                        Err)) {
       fail(Err);
       return false;
     }
@@ -107,6 +112,7 @@ bool buildPasses(passes::PassManager &PM) {
 
 int main(int argc, char **argv) {
   InitLLVM X(argc, argv);
+  ArithOpts(); // -deriv, -loop-cap (driver/ToolOptions.h)
   cl::HideUnrelatedOptions(Category);
   cl::ParseCommandLineOptions(argc, argv, "slc IR optimizer\n");
   if (ListPasses) {
@@ -133,6 +139,14 @@ int main(int argc, char **argv) {
   if (!M || !reportVerifier(*M, SM, &Locs, "invalid IR"))
     return 1;
 
+  // What the passes read of the configuration: the derivative method and the
+  // loop cap from the options, the mode from -pipeline when given.
+  ir::ArithConfig Config;
+  Config.Deriv = ArithOpts().deriv();
+  Config.LoopCap = ArithOpts().loopCap();
+  if (!Pipeline.empty())
+    ir::parseArithMode(Pipeline, Config.Mode);
+  M->setConfig(Config);
   if (!PM.run(*M, errs(), errs()))
     return 1;
   if (!PM.passes().empty() && !reportVerifier(*M, SM, nullptr, "verifier failed after passes"))

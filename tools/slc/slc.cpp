@@ -1,15 +1,16 @@
 //===- tools/slc/slc.cpp - the slc command line ------------------------------===//
 //
 // Command-line parsing for slc with llvm::cl; all the work is slc::runDriver
-// (driver/Driver.h). Options follow clang's spelling where one exists. The
-// derivative and loop options live in the pass library (-deriv, -force-derivs,
-// -deriv-stats, -print-derivs, -loop-cap) and -stats in LLVM's; --help shows them
-// with slc's own.
+// (driver/Driver.h). Options follow clang's spelling where one exists. -deriv and
+// -loop-cap are the tools' shared options (driver/ToolOptions.h); the derivative
+// passes' debugging switches (-force-derivs, -deriv-stats, -print-derivs) live in
+// the pass library and -stats in LLVM's; --help shows them with slc's own.
 //
 //===----------------------------------------------------------------------===//
 
 #include "driver/Backend.h"
 #include "driver/Driver.h"
+#include "driver/ToolOptions.h"
 
 #include "llvm/ADT/Statistic.h"
 #include "llvm/Config/llvm-config.h"
@@ -100,8 +101,7 @@ static void printVersion(llvm::raw_ostream &OS) {
 /// --help: put into slc's category so HideUnrelatedOptions keeps them.
 static void showLibraryOptions() {
   llvm::StringMap<cl::Option *> &Opts = cl::getRegisteredOptions();
-  for (const char *Name : {"deriv", "force-derivs", "deriv-stats", "print-derivs",
-                           "loop-cap", "stats"}) {
+  for (const char *Name : {"force-derivs", "deriv-stats", "print-derivs", "stats"}) {
     auto It = Opts.find(Name);
     if (It == Opts.end())
       continue;
@@ -117,6 +117,7 @@ static void showLibraryOptions() {
 int main(int Argc, char **Argv) {
   llvm::InitLLVM X(Argc, Argv);
   showLibraryOptions();
+  const slc::driver::ToolArithOptions &AO = slc::driver::toolArithOptions(SlcCategory);
   cl::HideUnrelatedOptions(SlcCategory);
   cl::SetVersionPrinter(printVersion);
   cl::ParseCommandLineOptions(Argc, Argv,
@@ -136,6 +137,8 @@ int main(int Argc, char **Argv) {
   Opts.AAPolicy = AAPolicy;
   Opts.AASymbols = AASymbols;
   Opts.AASlots = AASlots;
+  Opts.Deriv = AO.derivName();
+  Opts.LoopCap = AO.loopCap();
   Opts.EmitIR = EmitIR;
   Opts.EmitIRUnopt = EmitIRUnopt;
   Opts.Passes = Passes;

@@ -7,6 +7,7 @@
 //
 //===----------------------------------------------------------------------===//
 
+#include "driver/ToolOptions.h"
 #include "sampler/CompiledShader.h"
 #include "sampler/Output.h"
 #include "sampler/RangeLight.h"
@@ -109,6 +110,9 @@ static LoaderOptions loaderOptions() {
   L.Mode = Mode;
   L.AAPolicy = AAPolicy;
   L.AASymbols = AASymbols;
+  const slc::driver::ToolArithOptions &AO = slc::driver::toolArithOptions(Cat);
+  L.Deriv = AO.derivName();
+  L.LoopCap = AO.loopCap();
   L.SlcPath = SlcPath;
   L.CacheDir = CacheDir;
   L.TargetCpu = TargetCpu;
@@ -173,22 +177,10 @@ static void printSummary(const std::string &Shader, const SampleResult &R) {
               100 * S.ShareBelow5Percent, 100 * S.ShareBelow1Percent, S.MaxError);
 }
 
-/// The pass library's derivative and loop options (passes/) that slsample passes on
-/// to the in-process compiler: shown in --help beside slsample's own.
-static void showCompilerOptions() {
-  llvm::StringMap<cl::Option *> &Opts = cl::getRegisteredOptions();
-  for (const char *Name : {"deriv", "loop-cap"}) {
-    auto It = Opts.find(Name);
-    if (It == Opts.end())
-      continue;
-    It->second->addCategory(Cat);
-    It->second->setHiddenFlag(cl::NotHidden);
-  }
-}
-
 int main(int Argc, char **Argv) {
   llvm::InitLLVM X(Argc, Argv);
-  showCompilerOptions();
+  // -deriv and -loop-cap, passed on to the compiler (driver/ToolOptions.h).
+  slc::driver::toolArithOptions(Cat);
   cl::HideUnrelatedOptions(Cat);
   cl::ParseCommandLineOptions(Argc, Argv,
                               "slsample: bake a shader over a surface with "

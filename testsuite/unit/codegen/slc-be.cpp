@@ -26,7 +26,7 @@ int main(int Argc, char **Argv) {
     if (A.rfind("--mode=", 0) == 0) {
       std::string M = A.substr(7);
       if (M == "point" || M == "ia" || M == "aa") {
-        BOpts.Mode = M == "point" ? passes::ArithMode::Point
+        BOpts.Arith.Mode = M == "point" ? passes::ArithMode::Point
                      : M == "ia"  ? passes::ArithMode::Interval
                                   : passes::ArithMode::Affine;
       } else {
@@ -51,8 +51,8 @@ int main(int Argc, char **Argv) {
       Opts.InputFile = A;
     }
   }
-  if (BOpts.Mode != passes::ArithMode::Point && !BOpts.EmitIR && !BOpts.EmitIRUnopt) {
-    llvm::errs() << "slc-be: error: --mode=" << (BOpts.Mode == passes::ArithMode::Interval
+  if (BOpts.Arith.Mode != passes::ArithMode::Point && !BOpts.EmitIR && !BOpts.EmitIRUnopt) {
+    llvm::errs() << "slc-be: error: --mode=" << (BOpts.Arith.Mode == passes::ArithMode::Interval
                                                       ? "ia" : "aa")
                  << " is not implemented yet\n";
     return 1;
