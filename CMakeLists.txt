@@ -46,6 +46,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
+include(GNUInstallDirs)
+
 enable_testing()
 set(SLC_TEST_TIMEOUT 1800)
 
@@ -58,4 +60,5 @@ add_subdirectory(driver)
 add_subdirectory(sampler)
 add_subdirectory(tools)
 add_subdirectory(testsuite)
+include(cmake/Install.cmake)
 add_subdirectory(bench)

@@ -10,6 +10,7 @@ add_library(slcCodegen STATIC
   PointMode.cpp
   RangeTemplates.cpp
 )
-target_include_directories(slcCodegen PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(slcCodegen PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/slc>)
 target_link_libraries(slcCodegen PUBLIC slcIR slc_llvm)
 target_compile_options(slcCodegen PRIVATE ${SLC_CXX_WARNINGS})

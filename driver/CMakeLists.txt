@@ -10,6 +10,7 @@ add_library(slcDriver STATIC
   Driver.cpp
   ToolOptions.cpp
 )
-target_include_directories(slcDriver PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(slcDriver PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/slc>)
 target_link_libraries(slcDriver PUBLIC slcCodegen slcFrontend slcPasses slcIR slc_llvm)
 target_compile_options(slcDriver PRIVATE ${SLC_CXX_WARNINGS})

@@ -11,6 +11,7 @@ add_library(slcIR
   TypeRules.cpp
   Verifier.cpp
 )
-target_include_directories(slcIR PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(slcIR PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/slc>)
 target_link_libraries(slcIR PUBLIC slc_llvm)
 target_compile_options(slcIR PRIVATE ${SLC_CXX_WARNINGS})

@@ -16,6 +16,7 @@ add_library(slcPasses
   SimplifyBranches.cpp
   Uniformity.cpp
 )
-target_include_directories(slcPasses PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(slcPasses PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/slc>)
 target_link_libraries(slcPasses PUBLIC slcIR slc_llvm)
 target_compile_options(slcPasses PRIVATE ${SLC_CXX_WARNINGS})

@@ -5,7 +5,8 @@ file(GLOB slrt_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.c)
 file(GLOB slrt_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/slrt/*.h)
 add_library(slrt STATIC ${slrt_sources} ${slrt_headers})
 set_target_properties(slrt PROPERTIES OUTPUT_NAME slrt C_STANDARD 99 C_EXTENSIONS OFF)
-target_include_directories(slrt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(slrt PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_options(slrt PRIVATE $<$<COMPILE_LANGUAGE:C>:-std=c99 -Wall -Wextra -Werror>)
 # The error model assumes every operation is rounded once: no fused multiply-add
 # contraction, no fast-math, in the runtime and in everything that includes it.

@@ -14,7 +14,8 @@ add_library(slcSampler STATIC
   ShaderLoader.cpp
   ShaderParams.cpp
   Surface.cpp)
-target_include_directories(slcSampler PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(slcSampler PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/slc>)
 target_link_libraries(slcSampler PUBLIC slrt slc_llvm PkgConfig::OIIO Threads::Threads
   ${CMAKE_DL_LIBS})
 # In-process .sl -> C through the driver (driver/CompileFile.h, whose options the
@@ -25,4 +26,6 @@ target_compile_options(slcSampler PRIVATE ${SLC_CXX_WARNINGS})
 target_compile_definitions(slcSampler PRIVATE
   SLC_SAMPLER_CLANG="${SLC_CLANG}"
   SLC_SAMPLER_RUNTIME_INCLUDE="${CMAKE_SOURCE_DIR}/runtime/include"
-  SLC_SAMPLER_RUNTIME_LIBRARY="$<TARGET_FILE:slrt>")
+  SLC_SAMPLER_RUNTIME_LIBRARY="$<TARGET_FILE:slrt>"
+  SLC_SAMPLER_INSTALLED_RUNTIME_INCLUDE="${CMAKE_INSTALL_FULL_INCLUDEDIR}"
+  SLC_SAMPLER_INSTALLED_RUNTIME_LIBRARY="${CMAKE_INSTALL_FULL_LIBDIR}/$<TARGET_FILE_NAME:slrt>")

@@ -30,6 +30,12 @@
 #ifndef SLC_SAMPLER_RUNTIME_LIBRARY
 #define SLC_SAMPLER_RUNTIME_LIBRARY ""
 #endif
+#ifndef SLC_SAMPLER_INSTALLED_RUNTIME_INCLUDE
+#define SLC_SAMPLER_INSTALLED_RUNTIME_INCLUDE ""
+#endif
+#ifndef SLC_SAMPLER_INSTALLED_RUNTIME_LIBRARY
+#define SLC_SAMPLER_INSTALLED_RUNTIME_LIBRARY ""
+#endif
 
 namespace slc::sampler {
 
@@ -165,8 +171,15 @@ static std::string tempPath(llvm::StringRef Prefix, llvm::StringRef Suffix) {
 llvm::Expected<std::string>
 buildSharedObject(llvm::StringRef CText, const LoaderOptions &Opts, bool &FromCache) {
   std::string Clang = orDefault(Opts.ClangPath, SLC_SAMPLER_CLANG);
-  std::string Include = orDefault(Opts.RuntimeInclude, SLC_SAMPLER_RUNTIME_INCLUDE);
-  std::string Lib = orDefault(Opts.RuntimeLibrary, SLC_SAMPLER_RUNTIME_LIBRARY);
+  // The runtime of this build, or of its installation (cmake --install) when the
+  // build tree is gone.
+  bool BuildTree = llvm::sys::fs::exists(SLC_SAMPLER_RUNTIME_LIBRARY);
+  std::string Include =
+      orDefault(Opts.RuntimeInclude, BuildTree ? SLC_SAMPLER_RUNTIME_INCLUDE
+                                               : SLC_SAMPLER_INSTALLED_RUNTIME_INCLUDE);
+  std::string Lib =
+      orDefault(Opts.RuntimeLibrary, BuildTree ? SLC_SAMPLER_RUNTIME_LIBRARY
+                                               : SLC_SAMPLER_INSTALLED_RUNTIME_LIBRARY);
   std::string CacheDir = orDefault(Opts.CacheDir, defaultCacheDir().c_str());
   auto Target = targetCpuFlags(Opts.TargetCpu);
   if (!Target)

@@ -68,7 +68,8 @@ struct LoaderOptions : driver::FileCompileOptions {
   /// Instruction set of the compiled C: "host" (the running CPU's level,
   /// hostTargetCpuFlag) or "generic" (no -march); anything else is an error.
   std::string TargetCpu = "host";
-  /// Runtime headers and library; empty: the ones of this build.
+  /// Runtime headers and library; empty: the ones of this build (of its
+  /// installation when the build tree is gone).
   std::string RuntimeInclude, RuntimeLibrary;
   /// Cache directory; empty: the default described above.
   std::string CacheDir;

@@ -10,3 +10,9 @@ add_test(NAME layering
           ${CMAKE_SOURCE_DIR})
 add_test(NAME layering-self-test
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check-layering.py --self-test)
+
+# The installed package: a program built against `cmake --install` alone.
+add_test(NAME install-package
+  COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/test-install.sh ${CMAKE_BINARY_DIR}
+          ${CMAKE_SOURCE_DIR})
+set_tests_properties(install-package PROPERTIES TIMEOUT 600)
