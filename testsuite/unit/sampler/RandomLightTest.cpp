@@ -12,10 +12,10 @@
 // lighting random surfaces: diffuse() (matte), diffuse + specular (plastic), and an
 // illuminance loop whose body depends on the lights' order (Ci = 0.5 Ci + ...) and
 // takes divided differences of L and Cl; sometimes with a built-in point light
-// beside them. Each light is checked in two of the eight arithmetic
+// beside them. Each light is checked in two of the ten arithmetic
 // configurations (IA and the mixed, bounded and full AA policies, each with dd and
-// with ad derivatives), cycling, so every configuration sees a quarter of the
-// lights: the point build's values at the corners and random points of random
+// with ad derivatives, and bounded K = 2 with dd, mixed K = 8 with ad), cycling, so
+// every configuration sees a fifth of the 25 lights: the point build's values at the corners and random points of random
 // cells must lie in the ranges (checkLitSoundness, no tolerance).
 //
 //===----------------------------------------------------------------------===//
@@ -37,11 +37,13 @@ namespace {
 
 struct Config {
   const char *Mode, *Policy, *Deriv;
+  int Symbols = 0; ///< AA bounded / mixed K (0: the default 4)
 };
 const Config Configs[] = {
-    {"ia", "", "dd"},        {"aa", "mixed", "dd"}, {"aa", "bounded", "dd"},
-    {"aa", "full", "dd"},    {"ia", "", "ad"},      {"aa", "mixed", "ad"},
-    {"aa", "bounded", "ad"}, {"aa", "full", "ad"},
+    {"ia", "", "dd"},           {"aa", "mixed", "dd"},     {"aa", "bounded", "dd"},
+    {"aa", "full", "dd"},       {"aa", "bounded", "dd", 2}, {"ia", "", "ad"},
+    {"aa", "mixed", "ad"},      {"aa", "bounded", "ad"},   {"aa", "full", "ad"},
+    {"aa", "mixed", "ad", 8},
 };
 
 std::string num(double X) {
@@ -160,7 +162,7 @@ std::string writeFile(const std::string &Dir, const std::string &Name,
 }
 
 TEST(RandomLights, PointValuesInsideRanges) {
-  const unsigned NumLights = 24;
+  const unsigned NumLights = 25;
   std::string Dir = ::testing::TempDir() + "slc-random-lights";
   llvm::sys::fs::create_directories(Dir);
   std::vector<std::string> SurfacePaths;
@@ -187,6 +189,7 @@ TEST(RandomLights, PointValuesInsideRanges) {
       Base.CacheDir = ::testing::TempDir() + "slc-soundness-cache";
       Base.AAPolicy = C.Policy;
       Base.Deriv = C.Deriv;
+      Base.AASymbols = C.Symbols;
       SoundnessOptions Opts;
       Opts.Cells = 40;
       Opts.PointsPerCell = 24;
@@ -200,10 +203,10 @@ TEST(RandomLights, PointValuesInsideRanges) {
       Violations += R->Violations;
       NaNs += R->NaNPointValues;
       Unbounded += R->UnboundedCells;
-      std::printf("%-8s surface%u%s %-2s %-7s %s: %llu values, %llu violations, %llu NaN, "
+      std::printf("%-8s surface%u%s %-2s %-7s K%d %s: %llu values, %llu violations, %llu NaN, "
                   "%llu unbounded cells, mean Ci width %.3g\n",
                   Name.c_str(), Surface, WithBuiltin ? "+point" : "      ", C.Mode,
-                  *C.Policy ? C.Policy : "-", C.Deriv,
+                  *C.Policy ? C.Policy : "-", C.Symbols ? C.Symbols : 4, C.Deriv,
                   (unsigned long long)R->PointValues, (unsigned long long)R->Violations,
                   (unsigned long long)R->NaNPointValues,
                   (unsigned long long)R->UnboundedCells, R->MeanCiWidth);
