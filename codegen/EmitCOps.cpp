@@ -19,16 +19,7 @@ namespace codegen {
 
 using ir::OpCode;
 
-int globalId(const std::string &Name) {
-  static const char *Order[] = {"P",  "N",  "Ng", "I",  "E",     "s",      "t",
-                                "u",  "v",  "du", "dv", "dPdu",  "dPdv",   "Cs",
-                                "Os", "Ci", "Oi", "L",  "Cl",    "Ol",     "Ps",
-                                "alpha", "ncomps", "time", "dtime"};
-  for (int I = 0; I < int(sizeof(Order) / sizeof(Order[0])); ++I)
-    if (Name == Order[I])
-      return I;
-  return -1;
-}
+int globalId(const std::string &Name) { return ir::globalAbiId(Name); }
 
 static std::string cNumber(double X) {
   if (X != X)

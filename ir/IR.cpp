@@ -21,8 +21,27 @@ const OpInfo OpTable[] = {
 #include "ir/Ops.def"
 };
 
+/// The ABI bit of each Globals.def row (-1 for rows without one), in row order.
+constexpr int NumGlobals = 0
+#define SLC_GLOBAL(Name, Kind, Varying, Writable, Abi) +1
+#include "ir/Globals.def"
+    ;
+struct AbiIds {
+  int Id[NumGlobals];
+  constexpr AbiIds() : Id() {
+    const bool Abi[] = {
+#define SLC_GLOBAL(Name, Kind, Varying, Writable, Abi) Abi != 0,
+#include "ir/Globals.def"
+    };
+    int Next = 0;
+    for (int I = 0; I < NumGlobals; ++I)
+      Id[I] = Abi[I] ? Next++ : -1;
+  }
+};
+constexpr AbiIds GlobalAbiIds;
+
 const GlobalInfo GlobalTable[] = {
-#define SLC_GLOBAL(Name, Kind, Varying, Writable)                                       \
+#define SLC_GLOBAL(Name, Kind, Varying, Writable, Abi)                                  \
   {#Name, TypeKind::Kind, Varying != 0, Writable != 0},
 #include "ir/Globals.def"
 };
@@ -50,6 +69,13 @@ const GlobalInfo *lookupGlobal(const std::string &Name) {
     if (Name == G.Name)
       return &G;
   return nullptr;
+}
+
+int globalAbiId(const std::string &Name) {
+  for (int I = 0; I < NumGlobals; ++I)
+    if (Name == GlobalTable[I].Name)
+      return GlobalAbiIds.Id[I];
+  return -1;
 }
 
 const char *kindName(TypeKind K) { return KindNames[static_cast<unsigned>(K)]; }

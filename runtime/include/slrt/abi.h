@@ -77,7 +77,8 @@ typedef enum slrt_type {
 } slrt_type;
 
 /** The shading globals, one bit each in the globals_read / globals_written masks
- *  (the order of ir/Globals.def). */
+ *  (the order of ir/Globals.def's Abi rows, which the compiler numbers the bits
+ *  by; codegen_tests checks that the two agree). */
 typedef enum slrt_global_id {
   SLRT_G_P = 0, SLRT_G_N, SLRT_G_Ng, SLRT_G_I, SLRT_G_E, SLRT_G_s, SLRT_G_t,
   SLRT_G_u, SLRT_G_v, SLRT_G_du, SLRT_G_dv, SLRT_G_dPdu, SLRT_G_dPdv, SLRT_G_Cs,

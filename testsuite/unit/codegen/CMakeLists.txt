@@ -1,8 +1,8 @@
 # Unit tests of the code generator's tables and emitter, and the back end's small
 # test driver slc-be (kept for tools that still look for it; tools/slc has the same
 # options now).
-slc_add_unittest(codegen_tests SOURCES ModeDescriptorTest.cpp RangeModeTest.cpp LIBS slcCodegen
-                 slcFrontend)
+slc_add_unittest(codegen_tests SOURCES ModeDescriptorTest.cpp RangeModeTest.cpp
+                 GlobalsTableTest.cpp LIBS slcCodegen slcFrontend slrt)
 
 add_executable(slc-be slc-be.cpp)
 target_link_libraries(slc-be PRIVATE slcDriver)
