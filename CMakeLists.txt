@@ -42,6 +42,18 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # what emitted shaders are compiled against.)
 set(SLC_CXX_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 
+# slc_add_library(NAME SOURCES file... LIBS lib...): one of slc's C++ libraries (a
+# static library; its headers included from the checkout's root as "folder/x.h",
+# from include/slc of an installation; the project's warnings).
+function(slc_add_library Name)
+  cmake_parse_arguments(A "" "" "SOURCES;LIBS" ${ARGN})
+  add_library(${Name} STATIC ${A_SOURCES})
+  target_include_directories(${Name} PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/slc>)
+  target_link_libraries(${Name} PUBLIC ${A_LIBS})
+  target_compile_options(${Name} PRIVATE ${SLC_CXX_WARNINGS})
+endfunction()
+
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)

@@ -1,6 +1,6 @@
 # slcCodegen: the C emitter driven by arithmetic-mode descriptors (ModeDescriptor.h).
 # It reads the IR only (the driver, driver/Backend.h, runs it after the passes).
-add_library(slcCodegen STATIC
+slc_add_library(slcCodegen SOURCES
   AffineMode.cpp
   EmitC.cpp
   EmitCDescriptor.cpp
@@ -9,8 +9,4 @@ add_library(slcCodegen STATIC
   IntervalMode.cpp
   PointMode.cpp
   RangeTemplates.cpp
-)
-target_include_directories(slcCodegen PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/slc>)
-target_link_libraries(slcCodegen PUBLIC slcIR slc_llvm)
-target_compile_options(slcCodegen PRIVATE ${SLC_CXX_WARNINGS})
+  LIBS slcIR slc_llvm)

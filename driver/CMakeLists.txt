@@ -4,13 +4,9 @@
 # (Driver.h), the back end in one call (Backend.h), and .sl -> C in-process for
 # the sampler and library users (CompileFile.h), and the arithmetic options the
 # tools share (ToolOptions.h).
-add_library(slcDriver STATIC
+slc_add_library(slcDriver SOURCES
   Backend.cpp
   CompileFile.cpp
   Driver.cpp
   ToolOptions.cpp
-)
-target_include_directories(slcDriver PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/slc>)
-target_link_libraries(slcDriver PUBLIC slcCodegen slcFrontend slcPasses slcIR slc_llvm)
-target_compile_options(slcDriver PRIVATE ${SLC_CXX_WARNINGS})
+  LIBS slcCodegen slcFrontend slcPasses slcIR slc_llvm)

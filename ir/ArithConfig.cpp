@@ -14,22 +14,22 @@ static llvm::Error error(const std::string &Msg) {
   return llvm::createStringError(llvm::inconvertibleErrorCode(), Msg);
 }
 
-const char *arithModeName(ArithMode M) {
-  switch (M) {
-  case ArithMode::Point: return "point";
-  case ArithMode::Interval: return "ia";
-  case ArithMode::Affine: return "aa";
-  }
-  return "?";
-}
+/// The spellings of the enums, in enumerator order.
+static const char *const PolicyNames[] = {"mixed", "bounded", "full"};
+static const char *const SlotNames[] = {"fanout", "none"};
+static const char *const DerivNames[] = {"dd", "ad"};
 
-const char *aaPolicyName(AAPolicy P) {
-  switch (P) {
-  case AAPolicy::Mixed: return "mixed";
-  case AAPolicy::Bounded: return "bounded";
-  case AAPolicy::Full: return "full";
-  }
-  return "?";
+const char *aaPolicyName(AAPolicy P) { return PolicyNames[static_cast<unsigned>(P)]; }
+
+/// \p Text as one of \p Names (the first when empty), or false.
+template <class E, size_t N>
+static bool lookup(llvm::StringRef Text, const char *const (&Names)[N], E &Out) {
+  for (size_t I = 0; I < N; ++I)
+    if (Text == Names[I] || (Text.empty() && I == 0)) {
+      Out = static_cast<E>(I);
+      return true;
+    }
+  return false;
 }
 
 llvm::Expected<ArithConfig> ArithConfig::parse(llvm::StringRef Mode,
@@ -39,13 +39,7 @@ llvm::Expected<ArithConfig> ArithConfig::parse(llvm::StringRef Mode,
   ArithConfig C;
   if (!Mode.empty() && !parseArithMode(Mode, C.Mode))
     return error("unknown arithmetic mode '" + Mode.str() + "' (expected point, ia or aa)");
-  if (Policy == "mixed" || Policy.empty())
-    C.Policy = AAPolicy::Mixed;
-  else if (Policy == "bounded")
-    C.Policy = AAPolicy::Bounded;
-  else if (Policy == "full")
-    C.Policy = AAPolicy::Full;
-  else
+  if (!lookup(Policy, PolicyNames, C.Policy))
     return error("unknown --aa-policy '" + Policy.str() +
                  "' (expected mixed, bounded or full)");
   if (Symbols != 0) {
@@ -54,17 +48,9 @@ llvm::Expected<ArithConfig> ArithConfig::parse(llvm::StringRef Mode,
       return error("--aa-symbols must be 2, 4 or 8 (got " + std::to_string(Symbols) + ")");
     C.Symbols = Symbols;
   }
-  if (Slots == "fanout" || Slots.empty())
-    C.Slots = SlotPolicy::FanOut;
-  else if (Slots == "none")
-    C.Slots = SlotPolicy::None;
-  else
+  if (!lookup(Slots, SlotNames, C.Slots))
     return error("unknown --aa-slots '" + Slots.str() + "' (expected fanout or none)");
-  if (Deriv == "dd" || Deriv.empty())
-    C.Deriv = DerivMethod::DD;
-  else if (Deriv == "ad")
-    C.Deriv = DerivMethod::AD;
-  else
+  if (!lookup(Deriv, DerivNames, C.Deriv))
     return error("unknown --deriv '" + Deriv.str() + "' (expected dd or ad)");
   return C;
 }
@@ -75,9 +61,9 @@ std::string ArithConfig::str() const {
     S += std::string(" --aa-policy=") + aaPolicyName(Policy);
     if (Policy != AAPolicy::Full)
       S += " --aa-symbols=" + std::to_string(Symbols);
-    S += Slots == SlotPolicy::None ? " --aa-slots=none" : " --aa-slots=fanout";
+    S += std::string(" --aa-slots=") + SlotNames[static_cast<unsigned>(Slots)];
   }
-  S += ad() ? " --deriv=ad" : " --deriv=dd";
+  S += std::string(" --deriv=") + DerivNames[static_cast<unsigned>(Deriv)];
   if (Mode != ArithMode::Point)
     S += " --loop-cap=" + std::to_string(LoopCap);
   return S;

@@ -75,8 +75,6 @@ struct ArithConfig {
   }
 };
 
-/// "point", "ia", "aa".
-const char *arithModeName(ArithMode M);
 /// "mixed", "bounded", "full".
 const char *aaPolicyName(AAPolicy P);
 

@@ -5,16 +5,17 @@
 namespace slc {
 namespace ir {
 
+static const char *const ModeNames[] = {"point", "ia", "aa"};
+
+const char *arithModeName(ArithMode M) { return ModeNames[static_cast<unsigned>(M)]; }
+
 bool parseArithMode(llvm::StringRef Name, ArithMode &Mode) {
-  if (Name == "point")
-    Mode = ArithMode::Point;
-  else if (Name == "ia")
-    Mode = ArithMode::Interval;
-  else if (Name == "aa")
-    Mode = ArithMode::Affine;
-  else
-    return false;
-  return true;
+  for (unsigned I = 0; I < std::size(ModeNames); ++I)
+    if (Name == ModeNames[I]) {
+      Mode = static_cast<ArithMode>(I);
+      return true;
+    }
+  return false;
 }
 
 } // namespace ir

@@ -12,6 +12,8 @@
 
 #include "llvm/ADT/StringRef.h"
 
+#include <iterator>
+
 namespace slc {
 namespace ir {
 
@@ -20,6 +22,8 @@ enum class ArithMode { Point, Interval, Affine };
 
 /// Parses "point", "ia" or "aa"; false if unknown.
 bool parseArithMode(llvm::StringRef Name, ArithMode &Mode);
+/// "point", "ia", "aa".
+const char *arithModeName(ArithMode M);
 
 } // namespace ir
 } // namespace slc

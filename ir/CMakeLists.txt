@@ -1,5 +1,5 @@
 # ir: the slc IR (IR.h states its semantics), Ops.def, builder, printer, parser, verifier.
-add_library(slcIR
+slc_add_library(slcIR SOURCES
   ArithConfig.cpp
   ArithMode.cpp
   IR.cpp
@@ -10,8 +10,4 @@ add_library(slcIR
   Printer.cpp
   TypeRules.cpp
   Verifier.cpp
-)
-target_include_directories(slcIR PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/slc>)
-target_link_libraries(slcIR PUBLIC slc_llvm)
-target_compile_options(slcIR PRIVATE ${SLC_CXX_WARNINGS})
+  LIBS slc_llvm)

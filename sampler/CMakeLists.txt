@@ -3,7 +3,7 @@
 # subdivision, Monte Carlo point sampling, image and statistics output, shader
 # loading).
 find_package(Threads REQUIRED)
-add_library(slcSampler STATIC
+slc_add_library(slcSampler SOURCES
   CompiledShader.cpp
   RangeLight.cpp
   RangeShader.cpp
@@ -13,15 +13,10 @@ add_library(slcSampler STATIC
   Soundness.cpp
   ShaderLoader.cpp
   ShaderParams.cpp
-  Surface.cpp)
-target_include_directories(slcSampler PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/slc>)
-target_link_libraries(slcSampler PUBLIC slrt slc_llvm PkgConfig::OIIO Threads::Threads
-  ${CMAKE_DL_LIBS})
-# In-process .sl -> C through the driver (driver/CompileFile.h, whose options the
-# loader's extend).
-target_link_libraries(slcSampler PUBLIC slcDriver)
-target_compile_options(slcSampler PRIVATE ${SLC_CXX_WARNINGS})
+  Surface.cpp
+  # In-process .sl -> C through the driver (driver/CompileFile.h, whose options the
+  # loader's extend).
+  LIBS slcDriver slrt slc_llvm PkgConfig::OIIO Threads::Threads ${CMAKE_DL_LIBS})
 # The shader loader builds emitted C against this build's runtime.
 target_compile_definitions(slcSampler PRIVATE
   SLC_SAMPLER_CLANG="${SLC_CLANG}"

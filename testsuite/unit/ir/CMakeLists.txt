@@ -1,5 +1,6 @@
 # Unit tests of the IR API (builder, verifier, printer/parser round trip) and of the
-# pass entry points called from C++.
+# pass entry points called from C++, and of the arithmetic configuration value.
 slc_add_unittest(ir_tests
-  SOURCES BuilderTest.cpp ParserTest.cpp PassApiTest.cpp VerifierTest.cpp
+  SOURCES ArithConfigTest.cpp BuilderTest.cpp ParserTest.cpp PassApiTest.cpp
+          VerifierTest.cpp
   LIBS slcPasses slcIR)
