@@ -1,6 +1,6 @@
 //===- frontend/Globals.cpp - the shading globals table ---------------------===//
 //
-// Expands Globals.def into GlobalVar records. ShaderKind's enumerator order
+// Expands ir/Globals.def into GlobalVar records. ShaderKind's enumerator order
 // (Surface, Displacement, Light, Volume, Imager) differs from the table's column
 // order (Surface, Light, Displacement, Volume, Imager); the expansion maps columns
 // to kinds by name so the two orders can never be confused.
@@ -47,9 +47,9 @@ GlobalVar makeGlobal(unsigned Index, const char *Name, const char *Ty, GlobalAcc
 
 std::vector<GlobalVar> buildGlobals() {
   std::vector<GlobalVar> Table;
-#define SL_GLOBAL(Name, Ty, Surf, Light, Displ, Vol, Img)                            \
+#define SLC_GLOBAL(Name, Kind, Varying, Writable, AbiId, Ty, Surf, Light, Displ, Vol, Img) \
   Table.push_back(makeGlobal(Table.size(), #Name, Ty, Surf, Light, Displ, Vol, Img));
-#include "frontend/Globals.def"
+#include "ir/Globals.def"
   return Table;
 }
 

@@ -1,7 +1,7 @@
 //===- frontend/Globals.h - predefined shading globals per shader kind -*- C++ -*-===//
 //
 // The shading globals (P, N, Ci, ...) of each RSL shader kind with their types and
-// read/write permissions, from the table in Globals.def, and the predefined
+// read/write permissions, from the table in ir/Globals.def, and the predefined
 // constant PI. Sema declares these names in the outermost scope of a shader and
 // of every function, checks accesses against the kind, and records which globals
 // each shader reads and writes.

@@ -21,30 +21,16 @@ const OpInfo OpTable[] = {
 #include "ir/Ops.def"
 };
 
-/// The ABI bit of each Globals.def row (-1 for rows without one), in row order.
-constexpr int NumGlobals = 0
-#define SLC_GLOBAL(Name, Kind, Varying, Writable, Abi) +1
-#include "ir/Globals.def"
-    ;
-struct AbiIds {
-  int Id[NumGlobals];
-  constexpr AbiIds() : Id() {
-    const bool Abi[] = {
-#define SLC_GLOBAL(Name, Kind, Varying, Writable, Abi) Abi != 0,
-#include "ir/Globals.def"
-    };
-    int Next = 0;
-    for (int I = 0; I < NumGlobals; ++I)
-      Id[I] = Abi[I] ? Next++ : -1;
-  }
-};
-constexpr AbiIds GlobalAbiIds;
-
 const GlobalInfo GlobalTable[] = {
-#define SLC_GLOBAL(Name, Kind, Varying, Writable, Abi)                                  \
+#define SLC_GLOBAL(Name, Kind, Varying, Writable, AbiId, Type, S, L, D, V, I)           \
   {#Name, TypeKind::Kind, Varying != 0, Writable != 0},
 #include "ir/Globals.def"
 };
+const int GlobalAbiIds[] = {
+#define SLC_GLOBAL(Name, Kind, Varying, Writable, AbiId, Type, S, L, D, V, I) AbiId,
+#include "ir/Globals.def"
+};
+constexpr int NumGlobals = sizeof(GlobalAbiIds) / sizeof(GlobalAbiIds[0]);
 
 const char *const KindNames[] = {"void",  "bool",   "float",  "color", "point",
                                  "vector", "normal", "matrix", "string"};
@@ -74,7 +60,7 @@ const GlobalInfo *lookupGlobal(const std::string &Name) {
 int globalAbiId(const std::string &Name) {
   for (int I = 0; I < NumGlobals; ++I)
     if (Name == GlobalTable[I].Name)
-      return GlobalAbiIds.Id[I];
+      return GlobalAbiIds[I];
   return -1;
 }
 

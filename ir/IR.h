@@ -433,8 +433,8 @@ struct GlobalInfo {
 };
 /// Finds a shading global by name; null if unknown.
 const GlobalInfo *lookupGlobal(const std::string &Name);
-/// The ABI bit of a shading global (slrt_global_id: the order of the Abi rows of
-/// Globals.def), or -1 when it has none or is unknown.
+/// The ABI bit of a shading global (slrt_global_id: Globals.def's AbiId), or -1
+/// when it has none or is unknown.
 int globalAbiId(const std::string &Name);
 
 /// A value-to-value mapping used by cloning and rewriting.
