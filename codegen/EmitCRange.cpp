@@ -73,10 +73,10 @@ std::string Emitter::blendExpr(const std::string &W, const ir::Type &T,
   return A;
 }
 
-/// Range-state fields that are plain doubles (slrt/abi.h).
+/// Range-state fields that are plain doubles (ir/Globals.def, slrt/abi.h).
 static bool isDoubleField(const std::string &Sym) {
-  return Sym == "du" || Sym == "dv" || Sym == "ncomps" || Sym == "time" ||
-         Sym == "dtime";
+  const ir::GlobalInfo *G = ir::lookupGlobal(Sym);
+  return G && G->RangeDouble;
 }
 
 std::string Emitter::globalRead(const std::string &Field, const std::string &Sym,

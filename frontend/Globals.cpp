@@ -47,7 +47,8 @@ GlobalVar makeGlobal(unsigned Index, const char *Name, const char *Ty, GlobalAcc
 
 std::vector<GlobalVar> buildGlobals() {
   std::vector<GlobalVar> Table;
-#define SLC_GLOBAL(Name, Kind, Varying, Writable, AbiId, Ty, Surf, Light, Displ, Vol, Img) \
+#define SLC_GLOBAL(Name, Kind, Varying, Writable, AbiId, Dbl, Ty, Surf, Light, Displ, Vol,   \
+                   Img)                                                                \
   Table.push_back(makeGlobal(Table.size(), #Name, Ty, Surf, Light, Displ, Vol, Img));
 #include "ir/Globals.def"
   return Table;

@@ -22,12 +22,12 @@ const OpInfo OpTable[] = {
 };
 
 const GlobalInfo GlobalTable[] = {
-#define SLC_GLOBAL(Name, Kind, Varying, Writable, AbiId, Type, S, L, D, V, I)           \
-  {#Name, TypeKind::Kind, Varying != 0, Writable != 0},
+#define SLC_GLOBAL(Name, Kind, Varying, Writable, AbiId, Dbl, Type, S, L, D, V, I)      \
+  {#Name, TypeKind::Kind, Varying != 0, Writable != 0, Dbl != 0},
 #include "ir/Globals.def"
 };
 const int GlobalAbiIds[] = {
-#define SLC_GLOBAL(Name, Kind, Varying, Writable, AbiId, Type, S, L, D, V, I) AbiId,
+#define SLC_GLOBAL(Name, Kind, Varying, Writable, AbiId, Dbl, Type, S, L, D, V, I) AbiId,
 #include "ir/Globals.def"
 };
 constexpr int NumGlobals = sizeof(GlobalAbiIds) / sizeof(GlobalAbiIds[0]);

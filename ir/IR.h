@@ -430,6 +430,8 @@ struct GlobalInfo {
   const char *Name;
   TypeKind Kind;
   bool Varying, Writable;
+  /// The range modes' state holds it as a plain double (Globals.def).
+  bool RangeDouble;
 };
 /// Finds a shading global by name; null if unknown.
 const GlobalInfo *lookupGlobal(const std::string &Name);

@@ -24,7 +24,7 @@ enum { SLRT_G_dPdtime = -1 };
 
 TEST(GlobalsTable, ColumnsAgree) {
   int Rows = 0;
-#define SLC_GLOBAL(Name, Kind_, Varying_, Writable_, AbiId, Type, S, L, D, Vo, Im)    \
+#define SLC_GLOBAL(Name, Kind_, Varying_, Writable_, AbiId, Dbl, Type, S, L, D, Vo, Im) \
   {                                                                                    \
     ++Rows;                                                                            \
     const slc::ir::GlobalInfo *G = slc::ir::lookupGlobal(#Name);                       \
@@ -37,6 +37,10 @@ TEST(GlobalsTable, ColumnsAgree) {
     for (int A : Access)                                                               \
       AnyWrite |= A == RW;                                                             \
     EXPECT_EQ(G->Writable, AnyWrite) << #Name;                                         \
+    /* A plain double in the range state is a float with an ABI field. */              \
+    if (Dbl)                                                                           \
+      EXPECT_TRUE(G->Kind == slc::ir::TypeKind::Float && AbiId >= 0) << #Name;         \
+    EXPECT_EQ(G->RangeDouble, Dbl != 0) << #Name;                                      \
   }
 #include "ir/Globals.def"
   EXPECT_GT(Rows, int(SLRT_G_COUNT));
@@ -44,7 +48,7 @@ TEST(GlobalsTable, ColumnsAgree) {
 
 TEST(GlobalsTable, AbiIdsAreTheRuntimeEnum) {
   int Abi = 0;
-#define SLC_GLOBAL(Name, Kind_, Varying_, Writable_, AbiId, Type, S, L, D, Vo, Im)    \
+#define SLC_GLOBAL(Name, Kind_, Varying_, Writable_, AbiId, Dbl, Type, S, L, D, Vo, Im) \
   EXPECT_EQ(AbiId, int(SLRT_G_##Name)) << #Name;                                        \
   EXPECT_EQ(slc::ir::globalAbiId(#Name), AbiId) << #Name;                               \
   Abi += AbiId >= 0;
