@@ -621,23 +621,24 @@ void Emitter::emitAtRead(const ir::Op &O, const ir::Op &Def, bool AtU) {
 ///     is always that.) Cl and Ol of a light shader are its own variables: their
 ///     derivatives never read at_du.
 /// Under -deriv=ad (input.du/dv) the same rules give the derivatives: dL/du =
-/// dPs/du inside illuminate (at_du->Ps holds dPs/du then), 0 inside solar. The ad
-/// expansion reads no input derivative of L, Cl or Ol in surface and volume shaders:
-/// it makes them unbounded (passes/DerivativeExpansionAD.cpp).
+/// dPs/du inside illuminate (at_du->Ps holds dPs/du then), 0 inside solar; in an
+/// illuminance body the light's at_du_L, at_du_Cl, ... hold dL/du, dCl/du (the
+/// host's), and Ol's derivative is 0.
 std::string Emitter::shiftedLightGlobal(const std::string &Sym, bool AtU,
                                         const ir::Type &T) {
   const char *At = AtU ? "at_du" : "at_dv";
   std::string P = range() ? Mode.TriplePrefix : std::string("slrt_v3_");
   std::string Zero3 = range() ? P + "const(0.0, 0.0, 0.0)" : P + "splat(0.0)";
   const ir::Op *Light = LightOps.empty() ? nullptr : LightOps.back();
-  if (!Light || (ReadsInputDerivs && Light->code() == OpCode::Illuminance)) {
+  if (!Light) {
     fail("the derivative of '" + Sym + "' outside an illuminance, illuminate or solar "
          "statement is not supported");
     return "";
   }
   if (Light->code() == OpCode::Illuminance) {
-    if (Sym == "Ol")
-      return range() ? P + "const(1.0, 1.0, 1.0)" : P + "splat(1.0)";
+    if (Sym == "Ol") // 1 for every light at every point: its derivative is 0
+      return ReadsInputDerivs ? Zero3
+                              : range() ? P + "const(1.0, 1.0, 1.0)" : P + "splat(1.0)";
     return std::string("lt->") + At + "_" + Sym;
   }
   if (Sym != "L") {

@@ -174,11 +174,15 @@ private:
     // In a light shader L is Ps - pos inside illuminate (or solar's axis): its
     // derivative is read as an input derivative, which the emitter forms from
     // Ps's (codegen, shiftedLightGlobal). In surface and volume shaders the light
-    // loop sets L, Cl and Ol per light, and the host has no derivative of them.
+    // loop sets L, Cl and Ol per light: their derivatives are input derivatives the
+    // host puts in each light (the built-in lights' exact ones; a compiled light's
+    // are unknown to the host, the whole real line: docs/sampler.md).
     if (G == "L" && F.kind() == FuncKind::Light)
       return B.op(S == DU ? OpCode::InputDu : OpCode::InputDv, {O.result()});
-    if (G == "L" || G == "Cl" || G == "Ol")
+    if ((G == "L" || G == "Cl" || G == "Ol") && F.kind() == FuncKind::Light)
       return fallback(B, O, "the light global '" + G + "'");
+    if (G == "L" || G == "Cl" || G == "Ol")
+      return B.op(S == DU ? OpCode::InputDu : OpCode::InputDv, {O.result()});
     return B.op(S == DU ? OpCode::InputDu : OpCode::InputDv, {O.result()});
   }
 

@@ -79,6 +79,7 @@ struct IntervalArith {
       return slrt_ia_point(C);
     return slrt_ia_out(C - A, C + A);
   }
+  static Real fromInterval(slrt_interval X) { return X; }
   static Real add(Real A, Real B) { return slrt_ia_add(A, B); }
   static Real sub(Real A, Real B) { return slrt_ia_sub(A, B); }
   static Real mul(Real A, Real B) { return slrt_ia_mul(A, B); }

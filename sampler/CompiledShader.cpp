@@ -78,9 +78,19 @@ static slrt_point_globals derivativeGlobals(const SurfaceGlobals<PointArith> &D)
   return R;
 }
 
-bool readsShiftedLights(const slrt_shader_desc &D) {
+static bool readsLightsAtDu(const slrt_shader_desc &D) {
   unsigned long LightBits = (1ul << SLRT_G_L) | (1ul << SLRT_G_Cl);
-  return D.needs_derivs && D.deriv_mode == 0 && (D.globals_shifted & LightBits);
+  return D.needs_derivs && (D.globals_shifted & LightBits);
+}
+
+bool readsShiftedLights(const slrt_shader_desc &D) {
+  return readsLightsAtDu(D) && D.deriv_mode == 0;
+}
+
+LightExtras lightExtrasOf(const slrt_shader_desc &D) {
+  if (!readsLightsAtDu(D))
+    return LightExtras::None;
+  return D.deriv_mode == 1 ? LightExtras::Derivatives : LightExtras::Shifted;
 }
 
 std::array<double, 3> PointCompiledShader::shadePoint(double U, double V, double Du,
@@ -113,7 +123,7 @@ PointOutputs PointCompiledShader::shadeOutputs(double U, double V, double Du,
   thread_local std::vector<slrt_light_sample> Lights;
   Lights.clear();
   if (D.uses_lighting)
-    pointLightsAt(Sc, U, V, Du, Dv, St.g.P, readsShiftedLights(D), Lights);
+    pointLightsAt(Sc, U, V, Du, Dv, St.g.P, lightExtrasOf(D), Lights);
   St.lights.lights = Lights.data();
   St.lights.count = int(Lights.size());
   St.spaces = AbiSpaces.data();

@@ -39,6 +39,10 @@ struct PointOutputs {
 /// (divided differences of them inside illuminance): then its lights carry their
 /// values there (slrt_light_sample's at_du_L, ...).
 bool readsShiftedLights(const slrt_shader_desc &D);
+/// What a surface of descriptor \p D reads of its lights besides L and Cl: their
+/// values at the shifted points (readsShiftedLights), their derivatives (the same
+/// reads under -deriv=ad: deriv_mode 1), or nothing.
+LightExtras lightExtrasOf(const slrt_shader_desc &D);
 
 /// A point-mode surface shader over a scene.
 class PointCompiledShader : public PointShader {

@@ -284,18 +284,31 @@ RangeLightResult<Types> evalRangeLight(const RangeLight &Light, const RangeLight
 
 /// The scene's lights over the cell \p C (the surface's P over it: \p P) in
 /// arithmetic A: the built-in ones by evaluateBuiltinLight, the compiled ones by
-/// evalRangeLight. With \p Shifted (the surface reads L or Cl at the shifted
-/// points: readsShiftedLights) every light also carries its L and Cl over the
-/// shifted cells (C.U0 + Du, C.V0) and (C.U0, C.V0 + Dv), on the same noise symbols:
-/// at_du_L, at_du_Cl, at_dv_L, at_dv_Cl (slrt/abi.h). Over a shifted cell a
-/// compiled light's L contains 0 where it does not reach a point (the host's
-/// initial L, blended: docs/sampler.md), as the point build's neighbour value is.
+/// evalRangeLight. With \p X (lightExtrasOf the surface) every light also carries
+/// in at_du_L, at_du_Cl, at_dv_L, at_dv_Cl (slrt/abi.h):
+///   Shifted: its L and Cl over the shifted cells (C.U0 + Du, C.V0) and
+///     (C.U0, C.V0 + Dv), on the same noise symbols. Over a shifted cell a compiled
+///     light's L contains 0 where it does not reach a point (the host's initial
+///     L, blended: docs/sampler.md), as the point build's neighbour value is;
+///   Derivatives: the partial derivatives of L and Cl over the cell, a built-in
+///     light's from dP/du, dP/dv (builtinLightDerivative), a compiled light's the
+///     whole real line (the host has no derivative of its outputs).
 template <class A, class Types>
 CellLights<Types> gatherCellLights(const Scene &Sc, const Cell &C, double Du, double Dv,
                                    const Vec3T<A> &P, const std::vector<slrt_space> &Spaces,
-                                   bool Shifted = false) {
+                                   LightExtras X = LightExtras::None) {
   using Triple = typename Types::Triple;
   CellLights<Types> Out;
+  bool Shifted = X == LightExtras::Shifted, Derivs = X == LightExtras::Derivatives;
+  std::optional<SurfaceDerivatives<A>> SD;
+  if (Derivs)
+    SD = evaluateDerivatives<A>(Sc.Surf, C, Du, Dv);
+  auto Entire = [] {
+    double Inf = std::numeric_limits<double>::infinity();
+    Vec3T<A> E;
+    E.X = E.Y = E.Z = A::fromInterval({-Inf, Inf});
+    return detail::tripleOf<A, Triple>(E);
+  };
   RangeLightPoint<A> Main = rangeLightPointAt<A>(Sc, C, Du, Dv, &P);
   std::optional<RangeLightPoint<A>> AtU, AtV;
   if (Shifted) {
@@ -329,15 +342,25 @@ CellLights<Types> gatherCellLights(const Scene &Sc, const Cell &C, double Du, do
       if (Shifted) {
         LU = evalRangeLight<A, Types>(*L.Range, *AtU, Sc, Spaces).Light;
         LV = evalRangeLight<A, Types>(*L.Range, *AtV, Sc, Spaces).Light;
+      } else if (Derivs) {
+        LU.L = LU.Cl = LV.L = LV.Cl = Entire();
       }
     } else {
       Light = Builtin(L, Main.Ps);
       if (Shifted) {
         LU = Builtin(L, AtU->Ps);
         LV = Builtin(L, AtV->Ps);
+      } else if (Derivs) {
+        Vec3T<A> dL, dCl;
+        builtinLightDerivative<A>(L, P, SD->DU.P, dL, dCl);
+        LU.L = detail::tripleOf<A, Triple>(dL);
+        LU.Cl = detail::tripleOf<A, Triple>(dCl);
+        builtinLightDerivative<A>(L, P, SD->DV.P, dL, dCl);
+        LV.L = detail::tripleOf<A, Triple>(dL);
+        LV.Cl = detail::tripleOf<A, Triple>(dCl);
       }
     }
-    if (Shifted) {
+    if (Shifted || Derivs) {
       Light.at_du_L = LU.L;
       Light.at_du_Cl = LU.Cl;
       Light.at_dv_L = LV.L;

@@ -135,7 +135,7 @@ public:
     CellLights<Types> Lights;
     if (D.uses_lighting)
       Lights = gatherCellLights<A, Types>(Sc, C, Du, Dv, S.Main.P, AbiSpaces,
-                                          readsShiftedLights(D));
+                                          lightExtrasOf(D));
     St.spaces = AbiSpaces.data();
     St.num_spaces = int(AbiSpaces.size());
     St.near_clip = 0.1;

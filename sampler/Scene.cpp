@@ -248,14 +248,23 @@ LightPoint lightPointAt(const Scene &Sc, double U, double V, double Du, double D
 }
 
 void pointLightsAt(const Scene &Sc, double U, double V, double Du, double Dv,
-                   const slrt_vec3 &P, bool Shifted, std::vector<slrt_light_sample> &Out) {
+                   const slrt_vec3 &P, LightExtras X, std::vector<slrt_light_sample> &Out) {
   Out.clear();
+  bool Shifted = X == LightExtras::Shifted, Derivs = X == LightExtras::Derivatives;
   LightPoint Main = lightPointAt(Sc, U, V, Du, Dv, &P);
   LightPoint AtU = Main, AtV = Main;
   if (Shifted) {
     AtU = lightPointAt(Sc, U + Du, V, Du, Dv);
     AtV = lightPointAt(Sc, U, V + Dv, Du, Dv);
   }
+  Vec3T<PointArith> PP{P.x, P.y, P.z}, dPdu, dPdv;
+  if (Derivs) {
+    SurfaceDerivatives<PointArith> SD =
+        evaluateDerivatives<PointArith>(Sc.Surf, {U, V, 0, 0}, Du, Dv);
+    dPdu = SD.DU.P;
+    dPdv = SD.DV.P;
+  }
+  double NaN = std::numeric_limits<double>::quiet_NaN();
   for (const LightSpec &L : Sc.Lights) {
     slrt_light_sample S{}, SU{}, SV{};
     if (L.LightKind == LightSpec::Kind::Shader) {
@@ -264,15 +273,25 @@ void pointLightsAt(const Scene &Sc, double U, double V, double Du, double Dv,
       if (Shifted) {
         L.Shader->shadePoint(AtU, SU);
         L.Shader->shadePoint(AtV, SV);
+      } else if (Derivs) { // a compiled light's derivatives are not known
+        SU.L = SU.Cl = SV.L = SV.Cl = {NaN, NaN, NaN};
       }
     } else {
       S = builtinPointLight(L, Main.Ps);
       if (Shifted) {
         SU = builtinPointLight(L, AtU.Ps);
         SV = builtinPointLight(L, AtV.Ps);
+      } else if (Derivs) {
+        Vec3T<PointArith> dL, dCl;
+        builtinLightDerivative<PointArith>(L, PP, dPdu, dL, dCl);
+        SU.L = v3(dL);
+        SU.Cl = v3(dCl);
+        builtinLightDerivative<PointArith>(L, PP, dPdv, dL, dCl);
+        SV.L = v3(dL);
+        SV.Cl = v3(dCl);
       }
     }
-    if (Shifted) {
+    if (Shifted || Derivs) {
       S.at_du_L = SU.L;
       S.at_du_Cl = SU.Cl;
       S.at_dv_L = SV.L;

@@ -180,6 +180,30 @@ LightSampleT<A> evaluateBuiltinLight(const LightSpec &Light, const Vec3T<A> &P) 
   return S;
 }
 
+/// d/du (or d/dv) of the built-in light \p Light's L and Cl at a surface point P
+/// whose derivative is \p dP, in arithmetic A: for a point light dL = -dP and
+/// dCl = Cl (-2 L.dL / L.L) (Cl = colour / L.L); a distant or ambient light is
+/// constant.
+template <class A>
+void builtinLightDerivative(const LightSpec &Light, const Vec3T<A> &P, const Vec3T<A> &dP,
+                            Vec3T<A> &dL, Vec3T<A> &dCl) {
+  dL = dCl = Vec3T<A>::constant(0, 0, 0);
+  if (Light.LightKind != LightSpec::Kind::Point)
+    return;
+  LightSampleT<A> S = evaluateBuiltinLight<A>(Light, P);
+  dL = neg(dP);
+  typename A::Real K = A::mul(A::scale(dot(S.L, dL), -2.0), A::recip(dot(S.L, S.L)));
+  dCl = scale(S.Cl, K);
+}
+
+/// What a surface shader reads of its lights besides L and Cl, in
+/// slrt_light_sample's at_du_L, at_du_Cl, at_dv_L, at_dv_Cl (lightExtrasOf,
+/// CompiledShader.h): nothing, the lights' L and Cl at the shifted points
+/// (divided differences), or their partial derivatives d/du, d/dv (-deriv=ad;
+/// the built-in lights' exact ones, unknown for a compiled light: NaN at a point,
+/// the whole real line over an area).
+enum class LightExtras { None, Shifted, Derivatives };
+
 /// I = P - E in arithmetic A.
 template <class A> Vec3T<A> incidentVector(const Scene &Sc, const Vec3T<A> &P) {
   return sub(P, Vec3T<A>::constant(Sc.Eye.x, Sc.Eye.y, Sc.Eye.z));
@@ -200,11 +224,12 @@ LightPoint lightPointAt(const Scene &Sc, double U, double V, double Du, double D
                         const slrt_vec3 *P = nullptr);
 
 /// The lights reaching the surface point (U, V) (\p P: its position, as
-/// lightPointAt), with, when \p Shifted, every light's L and Cl at (U + Du, V) and
-/// (U, V + Dv) in at_du_L, at_du_Cl, at_dv_L, at_dv_Cl (slrt/shading.h): what a
-/// surface shader's divided differences of L and Cl inside illuminance read.
+/// lightPointAt), with \p X's extras in at_du_L, at_du_Cl, at_dv_L, at_dv_Cl
+/// (slrt/shading.h): Shifted, every light's L and Cl at (U + Du, V) and
+/// (U, V + Dv), what a surface's divided differences of L and Cl inside illuminance
+/// read; Derivatives, their partial derivatives (LightExtras).
 void pointLightsAt(const Scene &Sc, double U, double V, double Du, double Dv,
-                   const slrt_vec3 &P, bool Shifted, std::vector<slrt_light_sample> &Out);
+                   const slrt_vec3 &P, LightExtras X, std::vector<slrt_light_sample> &Out);
 
 } // namespace slc::sampler
 

@@ -259,10 +259,11 @@ int slrt_solar_admit(slrt_vec3 axis, double angle, slrt_vec3 *L);
     T3 L, Cl;                                                                           \
     int isAmbient;                                                                      \
     const char *category;                                                               \
-    /* The same light at the shifted points (u + du, v) and (u, v + dv), for a        \
-       surface's divided differences of L and Cl inside illuminance (descriptor     \
-       needs_derivs with deriv_mode 0 and L or Cl in globals_shifted); else unset.  \
-       As slrt_light_sample's (slrt/shading.h). */                                  \
+    /* The same light at the shifted points (u + du, v) and (u, v + dv) (deriv_mode \
+       0), or the partial derivatives of L and Cl over the area (deriv_mode 1; the  \
+       whole real line when the host has none), for a surface's derivatives of L  \
+       and Cl inside illuminance (L or Cl in globals_shifted); else unset. As       \
+       slrt_light_sample's (slrt/shading.h). */                                     \
     T3 at_du_L, at_du_Cl, at_dv_L, at_dv_Cl;                                            \
   } PFX##light;                                                                           \
   typedef struct PFX##state {                                                             \

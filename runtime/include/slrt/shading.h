@@ -24,11 +24,12 @@ typedef struct slrt_light_sample {
   slrt_vec3 Cl;         /**< colour arriving at the surface point */
   int isAmbient;        /**< nonzero: ambient light (no direction) */
   const char *category; /**< the light's __category (comma-separated), or NULL */
-  /** The same light at the shifted points (u + du, v) and (u, v + dv) of the
-   *  surface: its L (surface to light; 0 where the light does not reach the
-   *  shifted point) and Cl there. Filled when the surface's descriptor has
-   *  needs_derivs with deriv_mode 0 (divided differences) and L or Cl in
-   *  globals_shifted: what Du(L), Dv(Cl), ... inside illuminance read. */
+  /** What Du(L), Dv(Cl), ... inside illuminance read, filled when the surface's
+   *  descriptor has needs_derivs and L or Cl in globals_shifted: with deriv_mode
+   *  0 (divided differences) the same light at the shifted points (u + du, v) and
+   *  (u, v + dv) of the surface, its L (surface to light; 0 where the light does
+   *  not reach the shifted point) and Cl there; with deriv_mode 1 (ad) the partial
+   *  derivatives d/du, d/dv of L and Cl (NaN when the host has none). */
   slrt_vec3 at_du_L, at_du_Cl, at_dv_L, at_dv_Cl;
 } slrt_light_sample;
 

@@ -227,34 +227,85 @@ TEST(RangeLights, DerivativesInAndOfLightsAreTheRightOnes) {
     EXPECT_NEAR(S.Cl.z, Want.z, 1e-9 * (1 + std::abs(Want.z))) << Deriv;
     EXPECT_NE(S.Cl.x, 0.0);
   }
-  // The surface's divided differences of L and Cl under the built-in point light
-  // (L = from - P, Cl = 25 / (L . L)) and under the compiled point light.
-  for (bool Compiled : {false, true}) {
-    Scene Lit = Sc;
-    if (Compiled) {
-      auto L = loadCompiledLight(PointLight.Path, PointLight.Assignments, baseOptions(), Sc,
-                                 nullptr);
-      ASSERT_TRUE(bool(L)) << llvm::toString(L.takeError());
-      Lit.Lights = {*L};
+  // The surface's derivatives of L and Cl under the built-in point light (L =
+  // from - P, Cl = 25 / (L . L)) and under the compiled point light: with dd the
+  // divided differences of the lights at the shifted points; with ad the built-in
+  // light's exact derivatives, and NaN for the compiled light (the host cannot
+  // differentiate its outputs).
+  SurfaceDerivatives<PointArith> SD =
+      evaluateDerivatives<PointArith>(Sc.Surf, {U, V, 0, 0}, Du, Dv);
+  glm::dvec3 dPdu(SD.DU.P.X, SD.DU.P.Y, SD.DU.P.Z), dPdv(SD.DV.P.X, SD.DV.P.Y, SD.DV.P.Z);
+  auto ClAt = [&](const glm::dvec3 &X) { return 25.0 / glm::dot(From - X, From - X); };
+  for (const char *Deriv : {"dd", "ad"})
+    for (bool Compiled : {false, true}) {
+      bool AD = std::string(Deriv) == "ad";
+      Scene Lit = Sc;
+      if (Compiled) {
+        auto L = loadCompiledLight(PointLight.Path, PointLight.Assignments, baseOptions(),
+                                   Sc, nullptr);
+        ASSERT_TRUE(bool(L)) << llvm::toString(L.takeError());
+        Lit.Lights = {*L};
+      }
+      LoaderOptions O = baseOptions();
+      O.Mode = "point";
+      O.Deriv = Deriv;
+      auto M = ShaderModule::load(input("derivsurf"), O);
+      ASSERT_TRUE(bool(M)) << llvm::toString(M.takeError());
+      EXPECT_EQ(lightExtrasOf((*M)->desc()),
+                AD ? LightExtras::Derivatives : LightExtras::Shifted);
+      EXPECT_EQ(readsShiftedLights((*M)->desc()), !AD);
+      ParamBlock Params = (*M)->defaultParams();
+      PointCompiledShader Surf(**M, Params, Lit);
+      PointOutputs Out = Surf.shadeOutputs(U, V, Du, Dv);
+      glm::dvec3 L = From - P, Want;
+      if (AD)
+        Want = {-dPdu.x, -dPdv.z, ClAt(P) * (-2 * glm::dot(L, -dPdu) / glm::dot(L, L))};
+      else
+        Want = {((From - PU).x - L.x) / Du, ((From - PV).z - L.z) / Dv,
+                (ClAt(PU) - ClAt(P)) / Du};
+      for (int I = 0; I < 3; ++I) {
+        std::string What = std::string(Deriv) + (Compiled ? ", compiled" : ", built-in") +
+                           " light, channel " + std::to_string(I);
+        if (AD && Compiled)
+          EXPECT_TRUE(std::isnan(Out.Ci[I])) << What;
+        else
+          EXPECT_NEAR(Out.Ci[I], Want[I], 1e-9 * (1 + std::abs(Want[I]))) << What;
+      }
     }
-    LoaderOptions O = baseOptions();
-    O.Mode = "point";
-    auto M = ShaderModule::load(input("derivsurf"), O);
-    ASSERT_TRUE(bool(M)) << llvm::toString(M.takeError());
-    EXPECT_TRUE(readsShiftedLights((*M)->desc()));
-    ParamBlock Params = (*M)->defaultParams();
-    PointCompiledShader Surf(**M, Params, Lit);
-    PointOutputs Out = Surf.shadeOutputs(U, V, Du, Dv);
-    auto Cl = [&](const glm::dvec3 &X) { return 25.0 / glm::dot(From - X, From - X); };
-    glm::dvec3 Want((From - PU).x - (From - P).x, (From - PV).z - (From - P).z,
-                    Cl(PU) - Cl(P));
-    Want.x /= Du;
-    Want.y /= Dv;
-    Want.z /= Du;
-    for (int I = 0; I < 3; ++I)
-      EXPECT_NEAR(Out.Ci[I], Want[I], 1e-9 * (1 + std::abs(Want[I])))
-          << (Compiled ? "compiled" : "built-in") << " light, channel " << I;
-  }
+}
+
+/// The derivatives of L and Cl inside illuminance are contained over cells: the
+/// surface derivsurf.sl under the built-in point light (dd: the light at the
+/// shifted cells; ad: its derivatives, bounded) and under the compiled point light
+/// (ad: the whole real line), in IA and AA.
+TEST(RangeLights, LightDerivativesInsideIlluminanceAreContained) {
+  for (const char *Deriv : {"dd", "ad"})
+    for (const char *Mode : {"ia", "aa"})
+      for (bool Compiled : {false, true}) {
+        Scene Sc = Scene::defaults();
+        std::vector<CompiledLightFile> Lights;
+        if (Compiled) {
+          Sc.Lights.clear();
+          Lights = {PointLight};
+        }
+        LoaderOptions Base = baseOptions();
+        Base.Deriv = Deriv;
+        SoundnessOptions Opts;
+        Opts.Cells = 100;
+        Opts.PointsPerCell = 16;
+        auto R = checkLitSoundness(input("derivsurf"), Mode, Sc, Lights, Base, Opts);
+        ASSERT_TRUE(bool(R)) << llvm::toString(R.takeError());
+        std::printf("derivsurf %s %s %s light: %llu point values, %llu violations, %llu "
+                    "NaN, %llu unbounded cells\n",
+                    Deriv, Mode, Compiled ? "compiled" : "built-in",
+                    (unsigned long long)R->PointValues, (unsigned long long)R->Violations,
+                    (unsigned long long)R->NaNPointValues,
+                    (unsigned long long)R->UnboundedCells);
+        EXPECT_EQ(R->Violations, 0u) << Deriv << " " << Mode;
+        // Bounded wherever the derivatives are known.
+        if (!(Compiled && std::string(Deriv) == "ad"))
+          EXPECT_LT(R->UnboundedCells, R->Cells / 2) << Deriv << " " << Mode;
+      }
 }
 
 TEST(RangeLights, LightThatDoesNotBuildInTheRangeModeIsAClearError) {
