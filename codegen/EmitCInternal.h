@@ -124,7 +124,7 @@ public:
   unsigned VaryingControl = 0;
   /// The shifted L, Cl or Ol (stream.u/v of the per-light global Sym) read inside
   /// the innermost light op, or "" after a diagnostic (emitAtRead).
-  std::string shiftedLightGlobal(const std::string &Sym, bool AtU, const ir::Type &T);
+  std::string shiftedLightGlobal(const std::string &Sym, bool AtU);
   /// Which reading of at_du / at_dv the body uses: stream.u/v (dd: the globals at
   /// the shifted points) or input.du/dv (ad: their partial derivatives).
   bool ReadsStreams = false, ReadsInputDerivs = false;
@@ -133,8 +133,8 @@ public:
   bool derivModeAD() const { return ReadsInputDerivs || (Opts.Arith.ad() && !ReadsStreams); }
 };
 
-/// Index of a shading global in slrt_global_id (ir/Globals.def order), or -1.
-int globalId(const std::string &Name);
+/// Index of a shading global in slrt_global_id (ir/Globals.def's AbiId), or -1.
+inline int globalId(const std::string &Name) { return ir::globalAbiId(Name); }
 
 } // namespace codegen
 } // namespace slc

@@ -19,8 +19,6 @@ namespace codegen {
 
 using ir::OpCode;
 
-int globalId(const std::string &Name) { return ir::globalAbiId(Name); }
-
 static std::string cNumber(double X) {
   if (X != X)
     return "(0.0 / 0.0)";
@@ -600,7 +598,7 @@ void Emitter::emitAtRead(const ir::Op &O, const ir::Op &Def, bool AtU) {
     GlobalsShifted |= 1ul << Id;
   const std::string &Sym = Def.symbol();
   if (Sym == "L" || Sym == "Cl" || Sym == "Ol") {
-    std::string E = shiftedLightGlobal(Sym, AtU, O.result()->type());
+    std::string E = shiftedLightGlobal(Sym, AtU);
     if (!E.empty())
       define(O.result(), E);
     return;
@@ -624,8 +622,7 @@ void Emitter::emitAtRead(const ir::Op &O, const ir::Op &Def, bool AtU) {
 /// dPs/du inside illuminate (at_du->Ps holds dPs/du then), 0 inside solar; in an
 /// illuminance body the light's at_du_L, at_du_Cl, ... hold dL/du, dCl/du (the
 /// host's), and Ol's derivative is 0.
-std::string Emitter::shiftedLightGlobal(const std::string &Sym, bool AtU,
-                                        const ir::Type &T) {
+std::string Emitter::shiftedLightGlobal(const std::string &Sym, bool AtU) {
   const char *At = AtU ? "at_du" : "at_dv";
   std::string P = range() ? Mode.TriplePrefix : std::string("slrt_v3_");
   std::string Zero3 = range() ? P + "const(0.0, 0.0, 0.0)" : P + "splat(0.0)";
@@ -666,7 +663,6 @@ std::string Emitter::shiftedLightGlobal(const std::string &Sym, bool AtU,
     return "";
   }
   GlobalsShifted |= 1ul << globalId("Ps");
-  (void)T;
   if (ReadsInputDerivs) // -deriv=ad: dL/du = dPs/du, pos being uniform
     return std::string("st->") + At + "->Ps";
   return P + "sub(st->" + At + "->Ps, " + (range() ? lift(Pos) : name(Pos)) + ")";

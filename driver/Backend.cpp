@@ -64,8 +64,6 @@ static bool runPipeline(ir::Module &M, const TranslationUnit &TU,
   std::string ErrText;
   llvm::raw_string_ostream ErrOS(ErrText);
   llvm::raw_ostream &Dump = Opts.DumpStream ? *Opts.DumpStream : llvm::errs();
-  // The passes read the configuration from the module (ir::Module::config).
-  M.setConfig(Opts.Arith);
   bool Ok = PM.run(M, Dump, ErrOS);
   if (!Ok) {
     Diags.error(TU.getLoc(), "internal error: the IR failed verification during the "
@@ -88,6 +86,8 @@ bool compileToC(const TranslationUnit &TU, const SemaInfo &Info, DiagnosticsEngi
   std::unique_ptr<ir::Module> M = lowerTranslationUnit(TU, Info, Diags, LOpts);
   if (!M)
     return false;
+  // The passes read the configuration from the module (ir::Module::config).
+  M->setConfig(Opts.Arith);
   if (Opts.Verify) {
     std::vector<ir::VerifierError> Errs = ir::verifyModule(*M);
     for (const ir::VerifierError &E : Errs)

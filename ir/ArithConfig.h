@@ -69,10 +69,6 @@ struct ArithConfig {
   bool ad() const { return Deriv == DerivMethod::AD; }
   /// The descriptor's aa_symbols: K, 0 for the full policy, -1 outside AA.
   int abiSymbols() const;
-
-  bool operator==(const ArithConfig &O) const {
-    return str() == O.str();
-  }
 };
 
 /// "mixed", "bounded", "full".
