@@ -20,8 +20,8 @@ namespace driver {
 
 using namespace codegen;
 
-/// One line of statistics about \p M; with \p Marked (derivatives still calls:
-/// -deriv=ad or -defer-derivatives, after lowering) also how many values carry
+/// One line of statistics about \p M; with \p Marked (derivatives still calls,
+/// after lowering) also how many values carry
 /// derivatives (passes/DerivativeAnalysis.h) against all values.
 static void printStats(ir::Module &M, llvm::StringRef Stage, bool Marked = false) {
   for (const auto &F : M.funcs()) {
@@ -55,7 +55,7 @@ static bool runPipeline(ir::Module &M, const TranslationUnit &TU,
   passes::PassManager PM(Opts.PassOptions);
   std::string Err;
   std::string List = Opts.Passes.empty()
-                         ? passes::pipelineString(Opts.Arith.Mode, Opts.Arith.ad())
+                         ? passes::pipelineString(Opts.Arith.Mode)
                          : Opts.Passes;
   if (!PM.addPipeline(List, Err)) {
     Diags.error(TU.getLoc(), Err);
@@ -81,9 +81,7 @@ bool compileToC(const TranslationUnit &TU, const SemaInfo &Info, DiagnosticsEngi
                                  " (--aa-symbols must be 2, 4 or 8)");
     return false;
   }
-  LowerOptions LOpts;
-  LOpts.ExpandDerivatives = !Opts.DeferDerivatives && !Opts.Arith.ad();
-  std::unique_ptr<ir::Module> M = lowerTranslationUnit(TU, Info, Diags, LOpts);
+  std::unique_ptr<ir::Module> M = lowerTranslationUnit(TU, Info, Diags);
   if (!M)
     return false;
   // The passes read the configuration from the module (ir::Module::config).
@@ -101,7 +99,7 @@ bool compileToC(const TranslationUnit &TU, const SemaInfo &Info, DiagnosticsEngi
     return true;
   }
   if (Opts.Stats)
-    printStats(*M, "after lowering", !LOpts.ExpandDerivatives);
+    printStats(*M, "after lowering", /*Marked=*/true);
   if (!runPipeline(*M, TU, Diags, Opts))
     return false;
   if (Opts.Stats)
@@ -150,7 +148,6 @@ bool runBackend(CompilerSession &Session, const DriverOptions &Opts,
   B.PassOptions.PrintAfter = Opts.PrintAfter;
   B.PassOptions.VerifyEach = Opts.VerifyEach;
   B.Stats = Opts.Stats;
-  B.DeferDerivatives = Opts.DeferDerivatives;
   if (!Session.TU)
     return false;
   return compileToC(*Session.TU, Session.Sema, Session.Diags, B, Out);

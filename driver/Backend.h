@@ -40,9 +40,6 @@ struct BackendOptions {
   passes::PassManagerOptions PassOptions;
   /// Where pass dumps go (stderr when null).
   llvm::raw_ostream *DumpStream = nullptr;
-  /// -defer-derivatives: leave the derivative builtins as calls for the
-  /// derivative-expansion pass (which -passes= must then include).
-  bool DeferDerivatives = false;
   /// Run the IR verifier after lowering (always on in tests).
   bool Verify = true;
   /// Print IR statistics (ops, values, varying values, derivative stream reads)

@@ -72,9 +72,6 @@ struct DriverOptions {
   bool VerifyEach = false;
   /// -stats: print IR statistics to stderr.
   bool Stats = false;
-  /// -defer-derivatives: the lowering leaves Du, Dv, area, ... as calls for the
-  /// derivative-expansion pass instead of expanding them itself.
-  bool DeferDerivatives = false;
 };
 
 class CompilerSession;

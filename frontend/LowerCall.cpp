@@ -5,7 +5,9 @@
 //   - an IR op when the IR has one: xcomp/ycomp/zcomp/comp -> extract,
 //     setxcomp/.../setcomp -> insert, transform/vtransform/ntransform -> transform,
 //     ctransform -> ctransform;
-//   - divided differences for the derivative builtins (LowerDeriv.cpp);
+//   - the derivative builtins stay calls, which passes/DerivativeExpansion.h
+//     expands in every mode (filterstep over its own width keeps edge, s and the
+//     "width" pair: `filterstep.fff_`);
 //   - `call @texture.c(name, channel, s, t)` and friends for the texture family
 //     (channel selection and the coordinate defaults made explicit);
 //   - otherwise `call @NAME.SIG(args)` with SIG from mangleBuiltin(); arguments are
@@ -137,13 +139,10 @@ ir::Value *Lowerer::lowerBuiltin(const CallExpr &E, const BuiltinOverload &O) {
                           unsupportedReason(O.Name));
     return nullptr;
   case BuiltinLowering::Derivative:
-    if (!Opts.ExpandDerivatives) {
-      // filterstep's width becomes Du/Dv calls the derivative-expansion pass expands.
-      if (O.Name == "filterstep" && O.Params.size() == 2)
-        return lowerFilterstep(E);
-      return lowerGenericCall(E, O);
-    }
-    return lowerDerivCall(E, O, Done);
+    // The derivative-expansion pass expands them (passes/DerivativeExpansion.h).
+    if (O.Name == "filterstep" && O.Params.size() == 2)
+      return lowerFilterstep(E);
+    return lowerGenericCall(E, O);
   case BuiltinLowering::Op:
   case BuiltinLowering::Texture:
     return lowerBuiltinAsOp(E, O, Done);
@@ -273,6 +272,28 @@ ir::Value *Lowerer::lowerTextureCall(const CallExpr &E, const BuiltinOverload &O
   std::string Name = O.Name.str() + "." + (O.Return.Base == BaseType::Color ? "c" : "f");
   ir::Type RT = irType(Type(O.Return.Base));
   return convert(B->call(Name, Ops, RT), E.Ty);
+}
+
+/// filterstep(edge, s, ...) filters over the width of s, |Du(s) du| + |Dv(s) dv|
+/// scaled by the "width" option, which the derivative-expansion pass computes
+/// (passes/DerivativeExpansion.h): the call keeps edge, s and, when given, the
+/// "width" pair; the other options are ignored with a warning.
+ir::Value *Lowerer::lowerFilterstep(const CallExpr &E) {
+  Type FloatT(BaseType::Float);
+  std::vector<ir::Value *> Ops = {lowerExprAs(E.Args[0].get(), FloatT),
+                                  lowerExprAs(E.Args[1].get(), FloatT)};
+  ir::Value *Scale = nullptr;
+  for (size_t I = 2; I + 1 < E.Args.size(); I += 2) {
+    const auto *Name = llvm::dyn_cast<StringLiteral>(E.Args[I].get());
+    if (Name && Name->Value == "width")
+      Scale = lowerExprAs(E.Args[I + 1].get(), FloatT);
+    else
+      Diags.warning(E.Args[I]->getLoc(), "filterstep option ignored in point mode");
+  }
+  at(E.getLoc());
+  if (Scale)
+    Ops.insert(Ops.end(), {B->constantString("width"), Scale});
+  return B->call("filterstep.fff_", Ops, ir::Type(ir::TypeKind::Float));
 }
 
 } // namespace lower

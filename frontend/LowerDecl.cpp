@@ -21,9 +21,8 @@ namespace slc {
 
 std::unique_ptr<ir::Module> lowerTranslationUnit(const TranslationUnit &TU,
                                                  const SemaInfo &Info,
-                                                 DiagnosticsEngine &Diags,
-                                                 const LowerOptions &Opts) {
-  lower::Lowerer L(Info, Diags, Opts);
+                                                 DiagnosticsEngine &Diags) {
+  lower::Lowerer L(Info, Diags);
   return L.run(TU);
 }
 

@@ -3,8 +3,8 @@
 // Private to the Lower*.cpp files. The Lowerer walks one shader at a time:
 // LowerDecl.cpp (shaders, parameters, inlined functions, slots), LowerStmt.cpp
 // (statements and structured control flow), LowerExpr.cpp (operators, casts,
-// assignments), LowerCall.cpp (builtin calls and their mangled names),
-// LowerDeriv.cpp (divided differences for Du, Dv, area, calculatenormal, ...).
+// assignments), LowerCall.cpp (builtin calls and their mangled names; the
+// derivative builtins stay calls for passes/DerivativeExpansion.h).
 //
 // Slots. Every variable, writable global and control flag is a slot with a dense
 // id; `Env[id]` is its current SSA value (null when out of scope). Regions start
@@ -50,8 +50,8 @@ struct FrameContext {
 /// Lowers one translation unit.
 class Lowerer {
 public:
-  Lowerer(const SemaInfo &Info, DiagnosticsEngine &Diags, const LowerOptions &Opts)
-      : Info(Info), Diags(Diags), SM(Diags.getSourceMgr()), Opts(Opts) {}
+  Lowerer(const SemaInfo &Info, DiagnosticsEngine &Diags)
+      : Info(Info), Diags(Diags), SM(Diags.getSourceMgr()) {}
   std::unique_ptr<ir::Module> run(const TranslationUnit &TU);
 
   // --- LowerDecl.cpp ------------------------------------------------------------
@@ -125,21 +125,7 @@ public:
   ir::Value *lowerTransformCall(const CallExpr &E, const BuiltinOverload &O);
   ir::Value *lowerTextureCall(const CallExpr &E, const BuiltinOverload &O);
   std::vector<ir::Value *> lowerArgs(const CallExpr &E, const BuiltinOverload &O);
-
-  // --- LowerDeriv.cpp -----------------------------------------------------------
-  ir::Value *lowerDerivCall(const CallExpr &E, const BuiltinOverload &O, bool &Done);
-  /// The value \p V re-evaluated with the globals of the neighbour at u + du
-  /// (\p InU) or v + dv.
-  ir::Value *shifted(ir::Value *V, bool InU, SourceLocation Loc);
-  ir::Value *shiftedUncached(ir::Value *V, bool InU, SourceLocation Loc);
-  /// shifted() with a fresh memo (clones are only valid at the insertion point).
-  ir::Value *neighbour(ir::Value *V, bool InU, SourceLocation Loc);
-  /// V@du - V (spatial triples as vectors).
-  ir::Value *difference(ir::Value *V, bool InU, SourceLocation Loc);
-  /// Du(V) or Dv(V) as a divided difference.
-  ir::Value *divided(ir::Value *V, bool InU, SourceLocation Loc);
   ir::Value *lowerFilterstep(const CallExpr &E);
-  llvm::DenseMap<const ir::Value *, ir::Value *> ShiftMemo;
 
   // --- helpers ------------------------------------------------------------------
   ir::Type irType(const Type &T) const;
@@ -153,7 +139,6 @@ public:
   const SemaInfo &Info;
   DiagnosticsEngine &Diags;
   llvm::SourceMgr &SM;
-  LowerOptions Opts;
   std::unique_ptr<ir::Module> M;
   ir::Func *F = nullptr;
   ir::IRBuilder *B = nullptr;

@@ -12,8 +12,10 @@
 //     regions, the statements after a possible jump are guarded by them;
 //   - builtins become `call @name.SIG` with the mangled overload name (below),
 //     except those with an IR op of their own (xcomp, setcomp, transform, ...) and
-//     the derivative builtins (Du, Dv, Deriv, area, calculatenormal, filterstep),
-//     which lower to divided differences of a re-evaluated slice (LowerDeriv.cpp).
+//     filterstep over its argument's own width, which stays the call
+//     `filterstep.fff_(edge, s[, "width", w])`; the derivative builtins (Du, Dv,
+//     Deriv, area, calculatenormal) stay calls too: the derivative-expansion pass
+//     expands them in every mode (passes/DerivativeExpansion.h).
 // Constructs without a point-mode meaning get an error diagnostic at their location
 // and the result is null.
 //
@@ -33,20 +35,11 @@
 
 namespace slc {
 
-/// Choices of the lowering.
-struct LowerOptions {
-  /// Expand Du, Dv, Deriv, area, calculatenormal and filterstep's implicit width
-  /// into divided differences here (LowerDeriv.cpp). When false they stay
-  /// `call @Du.ff(...)` etc. for passes/DerivativeExpansion.
-  bool ExpandDerivatives = true;
-};
-
 /// Lowers every shader of \p TU (checked by sema, which filled \p Info) to a Func
 /// of a new Module. Returns null after reporting at least one error to \p Diags.
 std::unique_ptr<ir::Module> lowerTranslationUnit(const TranslationUnit &TU,
                                                  const SemaInfo &Info,
-                                                 DiagnosticsEngine &Diags,
-                                                 const LowerOptions &Opts = {});
+                                                 DiagnosticsEngine &Diags);
 
 /// The stable name of a builtin overload in the IR: `NAME.SIG`, where SIG is one
 /// letter for the return type followed by one per fixed parameter:

@@ -25,7 +25,7 @@ namespace {
 enum class Stream { U, V };
 
 /// Derivative builtins whose calls this pass rewrites.
-enum class DerivBuiltin { None, Du, Dv, Deriv, Area, CalculateNormal };
+enum class DerivBuiltin { None, Du, Dv, Deriv, Area, CalculateNormal, Filterstep };
 
 DerivBuiltin classify(const Op &O) {
   if (O.code() != OpCode::Call)
@@ -41,6 +41,8 @@ DerivBuiltin classify(const Op &O) {
     return DerivBuiltin::Area;
   if (N == "calculatenormal" && O.numOperands() == 1)
     return DerivBuiltin::CalculateNormal;
+  if (isImplicitFilterstep(O))
+    return DerivBuiltin::Filterstep;
   return DerivBuiltin::None;
 }
 
@@ -254,13 +256,47 @@ private:
     Op *Y = Body.terminator();
     IRBuilder BB(Body, Body.find(Y));
     BB.setLoc(L.loc());
-    for (unsigned I = 0; I < NumOrig; ++I)
+    std::vector<Value *> MainNext;
+    for (unsigned I = 0; I < NumOrig; ++I) {
+      MainNext.push_back(Y->operand(I));
       Y->setOperand(I, BB.select(Own[0], Y->operand(I), L.iterArg(I)));
+    }
+    // A shifted stream's new state is selected right where the body computes it,
+    // so that the body's later uses (a derivative after the assignment) see what
+    // the neighbour holds: once its own condition fails, its state as it left
+    // the loop (a SIMD renderer's inactive point), not one step more.
     for (unsigned K = 0; K < Added.size(); ++K) {
       unsigned Pos = NumOrig + K;
       Value *Mine = Own[Added[K].second == Stream::U ? 1 : 2];
-      Y->setOperand(Pos, BB.select(Mine, Y->operand(Pos), L.iterArg(Pos)));
+      Value *Next = Y->operand(Pos);
+      Op *Def = Next->owner();
+      // (A state that has no stream of its own is the main value: left alone.)
+      if (!Def || Def->parent() != &Body || Next == MainNext[Added[K].first] ||
+          !usedBesides(Body, Next, Y)) {
+        Y->setOperand(Pos, BB.select(Mine, Next, L.iterArg(Pos)));
+        continue;
+      }
+      IRBuilder SB(Body, std::next(Body.find(Def)));
+      SB.setLoc(L.loc());
+      Value *Sel = SB.select(Mine, Next, L.iterArg(Pos));
+      replaceAllUsesWith(F, Next, Sel);
+      Sel->owner()->setOperand(1, Next);
     }
+  }
+
+  /// Does an op of \p R (or nested in it) other than \p Except use \p V?
+  static bool usedBesides(Region &R, const Value *V, const Op *Except) {
+    bool Used = false;
+    auto Visit = [&](Op &X) {
+      if (&X != Except)
+        for (Value *Operand : X.operands())
+          Used |= Operand == V;
+    };
+    for (auto &O : R.ops()) {
+      Visit(*O);
+      O->walk(Visit);
+    }
+    return Used;
   }
 
   //===-- derivative builtins ---------------------------------------------===//
@@ -288,6 +324,9 @@ private:
   }
 
   Value *formula(IRBuilder &B, Op &O, DerivBuiltin D) {
+    if (D == DerivBuiltin::Filterstep)
+      return expandFilterstep(
+          B, O, [&](bool InU) { return difference(B, O.operand(1), InU ? Stream::U : Stream::V); });
     const Type &T = O.result()->type();
     Value *X = O.operand(0);
     bool Uniform =
@@ -313,6 +352,7 @@ private:
     case DerivBuiltin::CalculateNormal:
       return castTo(B, B.cross(divided(B, X, Stream::U), divided(B, X, Stream::V)), T);
     case DerivBuiltin::None:
+    case DerivBuiltin::Filterstep:
       break;
     }
     return nullptr;
@@ -341,6 +381,24 @@ private:
 };
 
 } // namespace
+
+bool isImplicitFilterstep(const Op &O) {
+  return O.code() == OpCode::Call && O.symbol() == "filterstep.fff_" &&
+         (O.numOperands() == 2 || O.numOperands() == 4);
+}
+
+Value *expandFilterstep(IRBuilder &B, const Op &Call,
+                        llvm::function_ref<Value *(bool InU)> Step) {
+  Type FT(TypeKind::Float);
+  Value *S = Call.operand(1);
+  Value *Wu = B.call("abs.ff", {Step(true)}, FT);
+  Value *Wv = B.call("abs.ff", {Step(false)}, FT);
+  Value *W = B.add(Wu, Wv);
+  if (Call.numOperands() == 4)
+    W = B.mul(W, Call.operand(3));
+  Value *Half = B.mul(W, B.constant(0.5));
+  return B.call("filterstep.ffff_", {Call.operand(0), B.sub(S, Half), B.add(S, Half)}, FT);
+}
 
 bool expandDerivatives(Module &M) {
   if (M.config().ad())

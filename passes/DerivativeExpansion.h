@@ -34,7 +34,9 @@
 //      iteration arguments with mapped inits, extra yielded values). A loop on a
 //      varying condition then runs while any stream's condition holds, and each
 //      stream's state advances only under its own condition (at a point: three
-//      independent loops). An in-place `if` passes its streams through the branch the
+//      independent loops); a shifted stream's new state is selected where the body
+//      computes it, so the body's later derivatives see the neighbour's state as it
+//      left the loop (a SIMD renderer's inactive point). An in-place `if` passes its streams through the branch the
 //      main stream takes (see "Not conservative" below).
 //   4. A derivative builtin call is replaced by its formula; its result is the same
 //      in all streams (second differences are taken as zero).
@@ -42,10 +44,13 @@
 //   main stream evaluates, on the shifted inputs, so f.u is f at (u+du, v) for every
 //   marked f; the analysis guarantees every varying input of a marked value is marked
 //   and so has streams.
+//   5. filterstep(edge, s[, "width", w]) over s's own width (the lowering's
+//      `filterstep.fff_`) becomes filterstep.ffff_(edge, s - W/2, s + W/2) with
+//      W = (|s.u - s| + |s.v - s|) * w (expandFilterstep, shared with ad).
 // Not conservative / not done: a derivative taken inside a varying `if` whose
 //   shifted point takes the other branch uses the main point's branch;
-//   texture/environment/shadow/bump/filterstep keep their calls (their filter widths
-//   are not yet rewritten to explicit streams; a warning says so).
+//   texture/environment/shadow/bump keep their calls (their filter widths are not
+//   yet rewritten to explicit streams; a warning says so).
 //
 // The `ad` expansion (-deriv=ad, DerivativeExpansionAD.cpp) computes true partial
 // derivatives by forward-mode automatic differentiation over the same marked values:
@@ -64,9 +69,10 @@
 // an area), with a warning naming it. Control flow: companions of if results and
 // loop-carried values are extra results / iteration arguments; the derivative is
 // that of the path the point takes. Du(f) = f.du, Dv(f) = f.dv, Deriv as above,
-// area(P) = length(P.du*du ^ P.dv*dv), calculatenormal(P) = P.du ^ P.dv.
-// Under `slc --deriv=ad` the lowering leaves the derivative builtins as calls in
-// every mode and the point pipeline runs this pass too (passes/Pipeline.cpp).
+// area(P) = length(P.du*du ^ P.dv*dv), calculatenormal(P) = P.du ^ P.dv, and
+// filterstep's width (|s.du du| + |s.dv dv|) * w.
+// The lowering leaves the derivative builtins as calls in every mode and every
+// mode's pipeline runs this pass (passes/Pipeline.cpp): it is the only expansion.
 // Example:
 //   %P = global P : varying point               %P  = global P : varying point
 //   %a = call @area(%P) : varying float   ==>   %Pu = stream.u %P : varying point
@@ -82,7 +88,12 @@
 
 #include "ir/IR.h"
 
+#include "llvm/ADT/STLFunctionalExtras.h"
+
 namespace slc {
+namespace ir {
+class IRBuilder;
+}
 namespace passes {
 
 /// Expands the derivatives of \p M (dd, or ad when M.config().ad());
@@ -91,6 +102,17 @@ bool expandDerivatives(ir::Module &M);
 
 /// The `ad` expansion alone (DerivativeExpansionAD.cpp).
 bool expandDerivativesAD(ir::Module &M);
+
+/// Is \p O the call the lowering leaves for filterstep over its argument's own
+/// width, `filterstep.fff_(edge, s)` or `filterstep.fff_(edge, s, "width", w)`?
+bool isImplicitFilterstep(const ir::Op &O);
+
+/// Both expansions' formula for such a call, built at \p B:
+///   filterstep(edge, s - W/2, s + W/2),  W = (|Step(u)| + |Step(v)|) * w
+/// where Step(u) is s's change over the step du (dd: s.u - s; ad: ds/du * du) and
+/// w is 1 when no "width" is given. Returns the new `filterstep.ffff_` value.
+ir::Value *expandFilterstep(ir::IRBuilder &B, const ir::Op &Call,
+                            llvm::function_ref<ir::Value *(bool InU)> Step);
 
 } // namespace passes
 } // namespace slc

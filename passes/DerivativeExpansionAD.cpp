@@ -428,6 +428,7 @@ private:
     bool Known = (N == "Du" || N == "Dv" || N == "area" || N == "calculatenormal") &&
                  O.numOperands() == 1;
     Known |= N == "Deriv" && O.numOperands() == 2;
+    Known |= isImplicitFilterstep(O);
     if (!Known) {
       if (derivativeUseOfCall(O).any())
         warn(&O, "the derivatives '" + O.symbol() + "' consumes are not expanded");
@@ -439,7 +440,13 @@ private:
     const Type &T = O.result()->type();
     Value *X = O.operand(0);
     Value *New;
-    if (N == "Du" || N == "Dv") {
+    if (isImplicitFilterstep(O)) {
+      New = expandFilterstep(B, O, [&](bool InU) {
+        Value *S = O.operand(1);
+        return B.mul(fit(B, comp(S, InU ? DU : DV), S->type()),
+                     B.global(InU ? "du" : "dv"));
+      });
+    } else if (N == "Du" || N == "Dv") {
       New = fit(B, comp(X, N == "Du" ? DU : DV), T);
     } else if (N == "Deriv") {
       Value *G = O.operand(1);

@@ -14,19 +14,17 @@
 namespace slc {
 namespace passes {
 
-std::vector<std::string> pipelineFor(ArithMode Mode, bool AD) {
+std::vector<std::string> pipelineFor(ArithMode Mode) {
   std::vector<std::string> P = {"inline",           "uniformity", "constfold",
                                 "simplify-branches", "cse",        "dce",
                                 "constfold",        "simplify-branches", "dce",
                                 "uniformity"};
   switch (Mode) {
   case ArithMode::Point:
-    // Points need nothing more under dd (the lowering expanded the derivatives;
-    // the C emitter evaluates ifs and loops as is). Under ad the derivative
-    // builtins are still calls: the ad expansion adds the companions.
-    if (AD)
-      P.insert(P.end(), {"derivative-analysis", "derivative-expansion", "uniformity",
-                         "cse", "dce"});
+    // Points need only the derivatives made explicit (the C emitter evaluates
+    // ifs and loops as is).
+    P.insert(P.end(), {"derivative-analysis", "derivative-expansion", "uniformity",
+                       "constfold", "cse", "dce"});
     break;
   case ArithMode::Interval:
   case ArithMode::Affine:
@@ -43,9 +41,9 @@ std::vector<std::string> pipelineFor(ArithMode Mode, bool AD) {
   return P;
 }
 
-std::string pipelineString(ArithMode Mode, bool AD) {
+std::string pipelineString(ArithMode Mode) {
   std::string S;
-  for (const std::string &Name : pipelineFor(Mode, AD))
+  for (const std::string &Name : pipelineFor(Mode))
     S += (S.empty() ? "" : ",") + Name;
   return S;
 }

@@ -24,14 +24,13 @@ using ir::ArithMode;
 using ir::parseArithMode;
 
 /// The pass names to run for \p Mode, in order (the argument to
-/// PassManager::addPipeline when joined with commas). \p AD: derivatives by the
-/// `ad` expansion (-deriv=ad); the point pipeline then runs derivative-analysis and
-/// derivative-expansion too (the lowering leaves the derivative builtins as calls
-/// under ad in every mode; under dd it expands them itself).
-std::vector<std::string> pipelineFor(ArithMode Mode, bool AD);
+/// PassManager::addPipeline when joined with commas). Every pipeline expands the
+/// derivative builtins, which the lowering leaves as calls (derivative-analysis,
+/// then derivative-expansion by the module's method, dd or ad).
+std::vector<std::string> pipelineFor(ArithMode Mode);
 
 /// pipelineFor joined with commas.
-std::string pipelineString(ArithMode Mode, bool AD);
+std::string pipelineString(ArithMode Mode);
 
 } // namespace passes
 } // namespace slc

@@ -90,9 +90,7 @@ bool buildPasses(passes::PassManager &PM) {
       fail("unknown mode '" + Pipeline + "' (expected point, ia or aa)");
       return false;
     }
-    if (!PM.addPipeline(passes::pipelineString(Mode, ArithOpts().deriv() ==
-                                                         ir::DerivMethod::AD),
-                        Err)) {
+    if (!PM.addPipeline(passes::pipelineString(Mode), Err)) {
       fail(Err);
       return false;
     }

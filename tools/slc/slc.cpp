@@ -87,12 +87,6 @@ static cl::list<std::string> PrintAfter("print-after",
 static cl::opt<bool> VerifyEach("verify-each", cl::desc("Verify the IR after each pass"),
                                 cl::cat(SlcCategory));
 
-static cl::opt<bool> DeferDerivatives(
-    "defer-derivatives",
-    cl::desc("Leave Du, Dv, area, calculatenormal, ... as calls for the "
-             "derivative-expansion pass (give it in -passes=)"),
-    cl::cat(SlcCategory));
-
 static void printVersion(llvm::raw_ostream &OS) {
   OS << "slc " << SLC_VERSION_STRING << " (LLVM " << LLVM_VERSION_STRING << ")\n";
 }
@@ -145,7 +139,6 @@ int main(int Argc, char **Argv) {
   Opts.PrintAfterAll = PrintAfterAll;
   Opts.PrintAfter = PrintAfter;
   Opts.VerifyEach = VerifyEach;
-  Opts.DeferDerivatives = DeferDerivatives;
   // -stats is LLVM's own option (registered by the Support library); slc reads it.
   Opts.Stats = llvm::AreStatisticsEnabled();
   return slc::runDriver(Opts, slc::driver::runBackend);

@@ -12,7 +12,7 @@
 // RUN: %slc -emit-ir-unopt %s | FileCheck %s --check-prefix=UNOPT
 // RUN: %slc -emit-ir -passes=dce -verify-each %s | FileCheck %s --check-prefix=DCEONLY
 // RUN: %slc -print-after-all -verify-each %s -o /dev/null 2>&1 | FileCheck %s --check-prefix=DUMP
-// RUN: %slc -print-after=cse %s -o /dev/null 2>&1 | FileCheck %s --check-prefix=ONE
+// RUN: %slc -print-after=inline %s -o /dev/null 2>&1 | FileCheck %s --check-prefix=ONE
 // RUN: not %slc -passes=nosuchpass %s 2>&1 | FileCheck %s --check-prefix=NOPASS
 // RUN: %slc -stats %s -o /dev/null 2>&1 | FileCheck %s --check-prefix=STATS
 // C: const slrt_shader_desc slc_shader_driver = {
@@ -38,7 +38,7 @@
 // DUMP: IR Dump After inline
 // DUMP: IR Dump After constfold
 // DUMP: IR Dump After dce
-// ONE: IR Dump After cse
+// ONE: IR Dump After inline
 // ONE-NOT: IR Dump After
 // NOPASS: error: {{.*}}nosuchpass
 // STATS: slc-stats: @driver after lowering: {{[0-9]+}} ops

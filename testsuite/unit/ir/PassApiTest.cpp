@@ -52,9 +52,8 @@ TEST(PassApiTest, UnknownPassIsRejected) {
 TEST(PassApiTest, PipelineNamesRegisteredPasses) {
   for (passes::ArithMode Mode :
        {passes::ArithMode::Point, passes::ArithMode::Interval, passes::ArithMode::Affine})
-    for (bool AD : {false, true})
-      for (const std::string &Name : passes::pipelineFor(Mode, AD))
-        EXPECT_NE(passes::lookupPass(Name), nullptr) << Name;
+    for (const std::string &Name : passes::pipelineFor(Mode))
+      EXPECT_NE(passes::lookupPass(Name), nullptr) << Name;
 }
 
 TEST(PassApiTest, VerifyEachStopsAtBrokenIR) {

@@ -12,6 +12,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 static slrt_light_sample hl_lights[2];
 static slrt_space hl_space;
@@ -68,6 +69,15 @@ static inline void hl_state(slrt_point_state *st, double u, double v) {
 /* Reference of the shader-space transform above. */
 static inline slrt_vec3 hl_to_shader(slrt_vec3 p) {
   return slrt_v3(2 * p.x - 1.0, 2 * p.y - 0.5, 2 * p.z);
+}
+
+/* The value of the float parameter \p name of \p d in the parameter block. */
+static inline double hl_param(const slrt_shader_desc *d, const char *block, const char *name) {
+  int i;
+  for (i = 0; i < d->num_params; ++i)
+    if (strcmp(d->params[i].name, name) == 0)
+      return *(const double *)(block + d->params[i].offset);
+  return -12345;
 }
 
 static int hl_failures = 0;

@@ -5,14 +5,6 @@
 #include <string.h>
 extern const slrt_shader_desc slc_shader_misc;
 
-static double param(const char *block, const char *name) {
-  int i;
-  for (i = 0; i < slc_shader_misc.num_params; ++i)
-    if (strcmp(slc_shader_misc.params[i].name, name) == 0)
-      return *(const double *)(block + slc_shader_misc.params[i].offset);
-  return -12345;
-}
-
 static void check(double u, double v) {
   static const double knots[5] = {0, 1, 4, 9, 16};
   char block[1024];
@@ -55,12 +47,12 @@ static void check(double u, double v) {
   o5 = kr + 2 * kt + fmin(fmin(s, t), 0.3) + fmax(fmax(s, t), 0.7) + hsv.x;
   o6 = (s > t ? 1 : 2) +
        slrt_length(slrt_cross(slrt_v3_sub(gu->P, g->P), slrt_v3_sub(gv->P, g->P))) * 1e6;
-  hl_check("o1 Dv", param(block, "o1"), o1);
-  hl_check("o2 Deriv", param(block, "o2"), o2);
-  hl_check("o3 matrices", param(block, "o3"), o3);
-  hl_check("o4 arrays/loops", param(block, "o4"), o4);
-  hl_check("o5 fresnel/min/max/ctransform", param(block, "o5"), o5);
-  hl_check("o6 ?:/area", param(block, "o6"), o6);
+  hl_check("o1 Dv", hl_param(&slc_shader_misc, block, "o1"), o1);
+  hl_check("o2 Deriv", hl_param(&slc_shader_misc, block, "o2"), o2);
+  hl_check("o3 matrices", hl_param(&slc_shader_misc, block, "o3"), o3);
+  hl_check("o4 arrays/loops", hl_param(&slc_shader_misc, block, "o4"), o4);
+  hl_check("o5 fresnel/min/max/ctransform", hl_param(&slc_shader_misc, block, "o5"), o5);
+  hl_check("o6 ?:/area", hl_param(&slc_shader_misc, block, "o6"), o6);
   hl_check3("Ci", st.g.Ci, s > t ? slrt_v3(1, 0, 0) : slrt_v3(0, 1, 0));
 }
 
