@@ -11,7 +11,8 @@
 //   - the pass pipeline the mode needs (passes/Pipeline.h);
 //   - two template tables: ops keyed by "MNEMONIC.SHAPES" (shape letters f float,
 //     t triple, m matrix, s string, b bool: "add.ft" is float + triple), and
-//     builtins keyed by their mangled IR name (frontend/Lowering.h, "noise.fp").
+//     builtins keyed by their IR symbol ("noise.fp"), filled from the Point and
+//     Range columns of ir/Builtins.def (ir/BuiltinTable.h).
 // Template syntax: `$0`..`$9` operand i; `$@k` operands k.. joined by ", ";
 // `$#k` the number of operands from k; `$lenK` the array length of operand K;
 // `$rK` result K (the call is then a statement writing its results through

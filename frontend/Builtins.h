@@ -1,26 +1,12 @@
 //===- frontend/Builtins.h - the RSL standard library as typed overloads -*- C++ -*-===//
 //
-// Builtins.def lists every RSL 3.2 standard function, one overload per line, with
-// its signature as a string. This file turns that table, once, into typed overload
-// records (return type, parameter types, varargs kind, attributes) and resolves a
-// call: given the callee name, the argument types and, when the context gives one,
-// the expected result type, it picks the best overload or reports why none fits.
-//
-// Resolution rules (RSL 3.2 practice; docs/language-coverage.md states them too):
-//   - An argument converts to a parameter at a cost: 0 same base type (detail is
-//     checked by sema afterwards, not here); 1 one spatial triple for another
-//     (point, vector and normal mix freely in RSL); 2 float promoted to a triple or a
-//     matrix. Colour and the spatial triples do not convert into each other; output
-//     parameters take only their exact base type; array parameters (`T[]`) take an
-//     array of T of any length.
-//   - The trailing `...`: name/value pairs (an even number of further arguments, each
-//     name a string), or `varargs:repeat` (more of the last fixed type), or
-//     `varargs:any`.
-//   - Among the viable overloads, the least total argument cost wins; ties are
-//     broken by the expected type (return-type overloading: `color c = noise(P)`),
-//     cost 0 exact, 1 spatial for spatial, 2 float promoted to it, 3 anything
-//     else; with no expected type a float result is preferred (RSL's default,
-//     `noise(P)` is float), then the first line in the table.
+// ir/BuiltinTable.h parses ir/Builtins.def and resolves calls; this file gives
+// sema that table in the frontend's own types (frontend/Types.h): one
+// BuiltinOverload per row, its return and parameter types converted (not parsed
+// again), and resolveBuiltin() over the frontend's argument types. The resolution
+// rules are stated in ir/BuiltinTable.h. Rows marked `internal` (calls only the
+// lowering and the passes emit) keep their row index here but are never found by
+// name: for sema they do not exist.
 //
 //===----------------------------------------------------------------------===//
 
@@ -28,6 +14,7 @@
 #define SLC_FRONTEND_BUILTINS_H
 
 #include "frontend/Types.h"
+#include "ir/BuiltinTable.h"
 
 #include "llvm/ADT/ArrayRef.h"
 #include "llvm/ADT/StringRef.h"
@@ -38,15 +25,10 @@
 namespace slc {
 
 /// What a trailing `...` in a signature stands for.
-enum class VarArgKind : uint8_t {
-  None,      ///< No trailing arguments.
-  NameValue, ///< `"name", value` pairs.
-  Repeat,    ///< More arguments of the last fixed parameter's type.
-  Any,       ///< Any arguments (printf, format).
-};
+using VarArgKind = ir::BuiltinVarArgs;
 
 /// One line of Builtins.def, parsed.
-struct BuiltinOverload {
+struct BuiltinOverload : ir::BuiltinAttributes {
   /// Row of the line in Builtins.def (0-based); CallExpr::BuiltinIndex holds it.
   unsigned Index = 0;
   llvm::StringRef Name;
@@ -61,16 +43,6 @@ struct BuiltinOverload {
   /// Fixed parameters; output/uniform/array as written (IsOutput, Det, ArraySize).
   std::vector<Type> Params;
   VarArgKind VarArgs = VarArgKind::None;
-
-  /// Attributes.
-  std::vector<unsigned> DerivArgs;
-  std::vector<std::string> ReadsGlobals;
-  std::vector<std::string> DerivGlobals;
-  bool AlwaysVarying = false;
-  bool NeedsRenderer = false;
-  bool TakesChannel = false;
-  bool LightingOnly = false;
-  bool NoopOk = false;
 
   /// "color noise(point)", as notes print a candidate.
   std::string prototype() const;
@@ -90,39 +62,35 @@ public:
   bool isBuiltin(llvm::StringRef Name) const { return !lookup(Name).empty(); }
   /// The overload on row \p Index, or null.
   const BuiltinOverload *byIndex(int Index) const;
-  /// Lines of the table whose signature or attributes could not be parsed (a bug
-  /// in Builtins.def; the unit tests require this to be empty).
-  llvm::ArrayRef<std::string> malformedRows() const { return Malformed; }
+  /// Lines of the table that could not be parsed (ir::BuiltinTable's; the unit
+  /// tests require this to be empty).
+  llvm::ArrayRef<std::string> malformedRows() const {
+    return ir::BuiltinTable::get().malformedRows();
+  }
 
 private:
   BuiltinTable();
   std::vector<BuiltinOverload> Overloads;
-  std::vector<std::string> Malformed;
 };
 
-/// Cost of passing an argument of type \p Arg for parameter \p Param (see the file
-/// comment), or -1 when it does not convert.
+/// The frontend type of signature type \p T, and back.
+Type fromBuiltinType(const ir::BuiltinType &T);
+ir::BuiltinType toBuiltinType(const Type &T);
+
+/// Cost of passing an argument of type \p Arg for parameter \p Param
+/// (ir::builtinArgumentCost), or -1 when it does not convert.
 int argumentCost(const Type &Arg, const Type &Param);
 
-/// The outcome of overload resolution.
-struct BuiltinResolution {
-  enum StatusKind { Resolved, NotABuiltin, NoMatch } Status = NotABuiltin;
-  /// The chosen overload when Resolved.
-  const BuiltinOverload *Best = nullptr;
-  /// Every overload of the name, for the "candidate" notes.
-  std::vector<const BuiltinOverload *> Candidates;
-  /// When NoMatch and exactly one candidate has the right arity: the index of the
-  /// first argument that does not convert (for a precise note), else -1.
-  int BadArgument = -1;
-};
+/// The outcome of overload resolution, in overloads.
+using BuiltinResolution = ir::BuiltinMatchOf<BuiltinOverload>;
 
 /// Resolves a call of \p Name with arguments \p Args. \p Expected is the type the
 /// context wants (null when it does not say).
 BuiltinResolution resolveBuiltin(llvm::StringRef Name, llvm::ArrayRef<Type> Args,
                                  const Type *Expected);
 
-/// Parses one signature string of Builtins.def into \p O (Return, Params, VarArgs).
-/// Returns false on a malformed signature. Exposed for the unit tests.
+/// Parses one signature string of Builtins.def into \p O (Return, Params, VarArgs)
+/// with ir::parseBuiltinSignature. Returns false on a malformed signature.
 bool parseBuiltinSignature(llvm::StringRef Sig, BuiltinOverload &O);
 
 } // namespace slc

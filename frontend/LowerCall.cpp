@@ -21,31 +21,13 @@
 
 namespace slc {
 
-static char typeLetter(const Type &T) {
-  switch (T.Base) {
-  case BaseType::Float: return 'f';
-  case BaseType::Color: return 'c';
-  case BaseType::Point: return 'p';
-  case BaseType::Vector: return 'v';
-  case BaseType::Normal: return 'n';
-  case BaseType::Matrix: return 'm';
-  case BaseType::String: return 's';
-  default: return 'x';
-  }
-}
-
 std::string mangleBuiltin(const BuiltinOverload &O) {
-  std::string S = O.Name.str() + ".";
-  S += typeLetter(O.Return);
-  for (const Type &P : O.Params) {
-    if (P.IsOutput)
-      S += 'o';
-    char C = typeLetter(P);
-    S += P.isArray() ? char(C - 'a' + 'A') : C;
-  }
-  if (O.VarArgs != VarArgKind::None)
-    S += '_';
-  return S;
+  ir::BuiltinSignature S;
+  S.Return = toBuiltinType(O.Return);
+  for (const Type &P : O.Params)
+    S.Params.push_back(toBuiltinType(P));
+  S.VarArgs = O.VarArgs;
+  return ir::mangleBuiltin(O.Name, S);
 }
 
 const char *unsupportedReason(llvm::StringRef Name) {

@@ -48,13 +48,8 @@ std::unique_ptr<ir::Module> lowerTranslationUnit(const TranslationUnit &TU,
                                                  DiagnosticsEngine &Diags,
                                                  const LowerOptions &Opts = {});
 
-/// The stable name of a builtin overload in the IR: `NAME.SIG`, where SIG is one
-/// letter for the return type followed by one per fixed parameter:
-///   f float, c color, p point, v vector, n normal, m matrix, s string, x void;
-///   an `output` parameter is prefixed with `o`, an array parameter `T[]` is the
-///   upper-case letter; a trailing `...` appends `_`.
-/// Examples: float noise(point) = `noise.fp`, color mix(color, color, float) =
-/// `mix.cccf`, spline(string, float, color[]) = `spline.csfC`.
+/// The stable name of a builtin overload in the IR, `NAME.SIG`
+/// (ir::mangleBuiltin states the scheme): float noise(point) = `noise.fp`.
 std::string mangleBuiltin(const BuiltinOverload &O);
 
 /// How the lowering treats a builtin overload (one place for LowerCall.cpp and the

@@ -2,6 +2,7 @@
 slc_add_library(slcIR SOURCES
   ArithConfig.cpp
   ArithMode.cpp
+  BuiltinTable.cpp
   IR.cpp
   IRBuilder.cpp
   Interpreter.cpp

@@ -1,14 +1,14 @@
 //===- DerivativeAnalysis.cpp - Which values need derivatives --------------===//
 //
-// The builtin table is ir/Builtins.def expanded once into a small list of
-// (name, parameter kinds, derivative attributes); the marking is a backward worklist
-// over the rules of DerivativeAnalysis.h.
+// Seeds come from the rows of ir/BuiltinTable.h (the call's symbol names its row);
+// the marking is a backward worklist over the rules of DerivativeAnalysis.h.
 //
 //===----------------------------------------------------------------------===//
 
 #include "passes/DerivativeAnalysis.h"
 
-#include "llvm/ADT/SmallVector.h"
+#include "ir/BuiltinTable.h"
+
 #include "llvm/Support/CommandLine.h"
 #include "llvm/Support/raw_ostream.h"
 
@@ -36,136 +36,34 @@ llvm::cl::opt<bool, true>
                    llvm::cl::desc("List the values the derivative analysis marks"),
                    llvm::cl::location(derivativeOptions().PrintMarked));
 
-/// One overload of Builtins.def reduced to what matching and seeding need.
-struct BuiltinDerivRow {
-  std::string Name;
-  std::vector<std::string> Params; ///< "float", "output color", "float[]", ...
-  enum { None, NameValue, Any } VarArgs = None;
-  DerivativeUse Use;
-};
-
-std::vector<std::string> splitList(llvm::StringRef S, char Sep) {
-  llvm::SmallVector<llvm::StringRef, 8> Parts;
-  S.split(Parts, Sep, -1, /*KeepEmpty=*/false);
-  std::vector<std::string> Out;
-  for (llvm::StringRef P : Parts)
-    Out.push_back(P.trim().str());
-  return Out;
-}
-
-/// Builtins.def's contract: "RET(ARG, ARG, ...)" and "key:value;key" attributes.
-BuiltinDerivRow parseRow(const char *Name, llvm::StringRef Sig, llvm::StringRef Attrs) {
-  BuiltinDerivRow Row;
-  Row.Name = Name;
-  llvm::StringRef Inside = Sig.substr(Sig.find('(') + 1);
-  Inside = Inside.substr(0, Inside.rfind(')'));
-  Row.Params = splitList(Inside, ',');
-  if (!Row.Params.empty() && Row.Params.back() == "...") {
-    Row.Params.pop_back();
-    Row.VarArgs = BuiltinDerivRow::NameValue;
-  }
-  for (const std::string &A : splitList(Attrs, ';')) {
-    llvm::StringRef Key = llvm::StringRef(A).split(':').first;
-    llvm::StringRef Val = llvm::StringRef(A).split(':').second;
-    if (Key == "deriv")
-      for (const std::string &I : splitList(Val, ','))
-        Row.Use.Args.push_back(std::stoul(I));
-    else if (Key == "derivglobals")
-      Row.Use.Globals = splitList(Val, ',');
-    else if (Key == "varargs")
-      Row.VarArgs = BuiltinDerivRow::Any; // repeat or any: accept whatever follows
-  }
-  return Row;
-}
-
-const std::vector<BuiltinDerivRow> &builtinRows() {
-  static const std::vector<BuiltinDerivRow> Rows = [] {
-    std::vector<BuiltinDerivRow> R;
-#define SL_BUILTIN(Name, Sig, Category, Attrs) R.push_back(parseRow(#Name, Sig, Attrs));
-#include "ir/Builtins.def"
-    return R;
-  }();
-  return Rows;
-}
-
-bool paramAccepts(llvm::StringRef P, const Type &T) {
-  P.consume_front("output ");
-  P.consume_front("uniform ");
-  if (P.consume_back("[]"))
-    return T.isArray();
-  if (T.isArray())
-    return false;
-  if (P == "string")
-    return T.isString();
-  if (P == "float")
-    return T.isFloat();
-  if (P == "matrix")
-    return T.isMatrix() || T.isFloat();
-  return T.isTriple() || T.isFloat(); // color point vector normal, float promoted
-}
-
-/// Do the operands fit \p Row, with output parameters taken as operands or not?
-bool rowFits(const BuiltinDerivRow &Row, const Op &Call, bool OutputsAreOperands) {
-  unsigned I = 0;
-  for (const std::string &P : Row.Params) {
-    if (!OutputsAreOperands && llvm::StringRef(P).starts_with("output "))
-      continue;
-    if (I >= Call.numOperands() || !paramAccepts(P, Call.operand(I)->type()))
-      return false;
-    ++I;
-  }
-  unsigned Rest = Call.numOperands() - I;
-  switch (Row.VarArgs) {
-  case BuiltinDerivRow::None:
-    return Rest == 0;
-  case BuiltinDerivRow::Any:
-    return true;
-  case BuiltinDerivRow::NameValue:
-    if (Rest % 2)
-      return false;
-    for (unsigned J = I; J < Call.numOperands(); J += 2)
-      if (!Call.operand(J)->type().isString())
-        return false;
-    return true;
-  }
-  return false;
-}
-
-void addUse(DerivativeUse &To, const DerivativeUse &From) {
-  for (unsigned A : From.Args)
-    if (std::find(To.Args.begin(), To.Args.end(), A) == To.Args.end())
-      To.Args.push_back(A);
-  for (const std::string &G : From.Globals)
-    if (std::find(To.Globals.begin(), To.Globals.end(), G) == To.Globals.end())
-      To.Globals.push_back(G);
-}
-
 } // namespace
 
 llvm::StringRef builtinBaseName(llvm::StringRef Callee) {
   return Callee.split('.').first;
 }
 
+/// The row a call names: its symbol ("noise.fp", "texture.c"), else (IR written
+/// by hand: "texture", "Du.f") the overload of its base name that sema's
+/// resolution picks for the operand types and the first result's type.
+static const BuiltinRow *rowOfCall(const Op &Call) {
+  if (const BuiltinRow *R = BuiltinTable::get().bySymbol(Call.symbol()))
+    return R;
+  std::vector<BuiltinType> Args;
+  for (unsigned I = 0; I < Call.numOperands(); ++I)
+    Args.push_back(builtinTypeOf(Call.operand(I)->type()));
+  BuiltinType Result;
+  if (Call.numResults())
+    Result = builtinTypeOf(Call.result(0)->type());
+  return resolveBuiltin(builtinBaseName(Call.symbol()), Args,
+                        Call.numResults() ? &Result : nullptr)
+      .Best;
+}
+
 DerivativeUse derivativeUseOfCall(const Op &Call) {
-  llvm::StringRef Base = builtinBaseName(Call.symbol());
-  DerivativeUse Fitting, All;
-  bool AnyFits = false;
-  for (const BuiltinDerivRow &Row : builtinRows()) {
-    if (Row.Name != Base)
-      continue;
-    addUse(All, Row.Use);
-    if (rowFits(Row, Call, true) || rowFits(Row, Call, false)) {
-      AnyFits = true;
-      addUse(Fitting, Row.Use);
-    }
-  }
-  DerivativeUse Use = Fitting;
-  if (!AnyFits && All.any()) {
-    // No overload fits the operands (a lowering-specific form such as
-    // texture.c(name, channel, s, t)): every operand may be a consumed one.
-    Use.Globals = All.Globals;
-    for (unsigned I = 0; I < Call.numOperands(); ++I)
-      Use.Args.push_back(I);
+  DerivativeUse Use;
+  if (const BuiltinRow *R = rowOfCall(Call)) {
+    Use.Args = R->DerivArgs;
+    Use.Globals = R->DerivGlobals;
   }
   // Positions past the operands (an output argument lowered to a result) are moot.
   llvm::erase_if(Use.Args, [&](unsigned A) { return A >= Call.numOperands(); });

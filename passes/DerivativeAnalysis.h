@@ -12,13 +12,13 @@
 //   lists the marked values by name. `-force-derivs` marks every varying value (the
 //   upper bound, for tests of the expansion).
 // Algorithm:
-//   1. Seeds. Every `call @name(...)` is looked up in ir/Builtins.def (read here
-//      with the X-macro; the builtin's name is the callee up to the first '.', so the
-//      lowering may append an overload suffix such as `noise.p`). The overloads whose
-//      fixed parameters fit the operands are selected (several: their union; none,
-//      for a builtin some overload of which consumes derivatives: every operand of
-//      the call, to stay conservative). The operands at their
-//      `deriv:i,j` positions are seeds; `derivglobals:s,t` are recorded per function
+//   1. Seeds. Every `call @SYMBOL(...)` names a row of ir/Builtins.def
+//      (ir/BuiltinTable.h): the row whose IR symbol it is (`noise.fp`, the
+//      lowering's `texture.c`); IR written by hand with another suffix or none
+//      (`Du.f`, `texture`) gets the overload of the name before the first '.'
+//      that sema's resolution picks for the operand and result types. The
+//      operands at the row's `deriv:i,j` positions are seeds; `derivglobals:s,t`
+//      are recorded per function
 //      as globals whose streams are needed even if the function never reads them.
 //   2. Walk backward from the seeds through a worklist. A marked value marks:
 //      - an op result: every operand of its op (data dependence);
@@ -87,8 +87,8 @@ struct DerivativeUse {
   bool any() const { return !Args.empty() || !Globals.empty(); }
 };
 
-/// The derivative use of call \p Call (an OpCode::Call op), from the overloads of its
-/// builtin that fit its operands; empty for builtins that consume no derivatives.
+/// The derivative use of call \p Call (an OpCode::Call op), from the row it names
+/// (step 1 above); empty for builtins that consume no derivatives.
 DerivativeUse derivativeUseOfCall(const ir::Op &Call);
 
 /// The builtin name of a callee symbol: the part before the first '.'.

@@ -2,7 +2,8 @@
 # test driver slc-be (kept for tools that still look for it; tools/slc has the same
 # options now).
 slc_add_unittest(codegen_tests SOURCES ModeDescriptorTest.cpp RangeModeTest.cpp
-                 GlobalsTableTest.cpp LIBS slcCodegen slcFrontend slrt)
+                 GlobalsTableTest.cpp BuiltinTableTest.cpp
+                 LIBS slcCodegen slcFrontend slcPasses slrt)
 
 add_executable(slc-be slc-be.cpp)
 target_link_libraries(slc-be PRIVATE slcDriver)
