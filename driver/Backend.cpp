@@ -20,10 +20,11 @@ namespace driver {
 
 using namespace codegen;
 
-/// One line of statistics about \p M; with \p Marked (derivatives still calls,
-/// after lowering) also how many values carry
+/// One line of statistics about \p M; with \p Derivs (derivatives still calls,
+/// after lowering; their -force-derivs applies) also how many values carry
 /// derivatives (passes/DerivativeAnalysis.h) against all values.
-static void printStats(ir::Module &M, llvm::StringRef Stage, bool Marked = false) {
+static void printStats(ir::Module &M, llvm::StringRef Stage,
+                       const passes::PassOptions *Derivs = nullptr) {
   for (const auto &F : M.funcs()) {
     unsigned Ops = 0, Values = 0, Varying = 0, Streams = 0, Regions = 0, Inputs = 0;
     F->walk([&](ir::Op &O) {
@@ -40,9 +41,8 @@ static void printStats(ir::Module &M, llvm::StringRef Stage, bool Marked = false
                  << " ops, " << Values << " values (" << Varying << " varying), "
                  << Regions << " region ops, " << Streams << " derivative stream reads, "
                  << Inputs << " input derivative reads\n";
-    if (Marked) {
-      passes::DerivativeInfo Info =
-          passes::analyzeDerivatives(*F, passes::derivativeOptions().ForceDerivs);
+    if (Derivs) {
+      passes::DerivativeInfo Info = passes::analyzeDerivatives(*F, Derivs->ForceDerivs);
       llvm::errs() << "slc-stats: @" << F->name() << " " << Stage << ": "
                    << Info.Marked.size() << " of " << Info.NumValues
                    << " values carry derivatives\n";
@@ -99,7 +99,7 @@ bool compileToC(const TranslationUnit &TU, const SemaInfo &Info, DiagnosticsEngi
     return true;
   }
   if (Opts.Stats)
-    printStats(*M, "after lowering", /*Marked=*/true);
+    printStats(*M, "after lowering", &Opts.PassOptions.Pass);
   if (!runPipeline(*M, TU, Diags, Opts))
     return false;
   if (Opts.Stats)
@@ -147,6 +147,7 @@ bool runBackend(CompilerSession &Session, const DriverOptions &Opts,
   B.PassOptions.PrintAfterAll = Opts.PrintAfterAll;
   B.PassOptions.PrintAfter = Opts.PrintAfter;
   B.PassOptions.VerifyEach = Opts.VerifyEach;
+  B.PassOptions.Pass = Opts.Pass;
   B.Stats = Opts.Stats;
   if (!Session.TU)
     return false;

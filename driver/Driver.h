@@ -19,6 +19,7 @@
 #include "frontend/Diagnostics.h"
 #include "frontend/Preprocessor.h"
 #include "frontend/SourceFiles.h"
+#include "passes/PassManager.h"
 
 #include "llvm/Support/MemoryBuffer.h"
 #include "llvm/Support/SourceMgr.h"
@@ -70,6 +71,8 @@ struct DriverOptions {
   bool PrintAfterAll = false;
   std::vector<std::string> PrintAfter;
   bool VerifyEach = false;
+  /// -force-derivs, -deriv-stats, -print-derivs (driver/ToolOptions.h).
+  passes::PassOptions Pass;
   /// -stats: print IR statistics to stderr.
   bool Stats = false;
 };

@@ -26,4 +26,26 @@ const ToolArithOptions &toolArithOptions(cl::OptionCategory &Cat) {
   return Opts;
 }
 
+passes::PassOptions ToolPassOptions::get() const {
+  passes::PassOptions P;
+  P.ForceDerivs = *ForceDerivs;
+  P.PrintDerivStats = *DerivStats;
+  P.PrintMarkedDerivs = *PrintDerivs;
+  return P;
+}
+
+const ToolPassOptions &toolPassOptions(cl::OptionCategory &Cat) {
+  static cl::opt<bool> ForceDerivs(
+      "force-derivs", cl::desc("Mark every varying value as needing derivatives"),
+      cl::cat(Cat));
+  static cl::opt<bool> DerivStats(
+      "deriv-stats", cl::desc("Print how many values carry derivative information"),
+      cl::cat(Cat));
+  static cl::opt<bool> PrintDerivs(
+      "print-derivs", cl::desc("List the values the derivative analysis marks"),
+      cl::cat(Cat));
+  static const ToolPassOptions Opts{&ForceDerivs, &DerivStats, &PrintDerivs};
+  return Opts;
+}
+
 } // namespace slc::driver

@@ -9,34 +9,12 @@
 
 #include "ir/BuiltinTable.h"
 
-#include "llvm/Support/CommandLine.h"
 #include "llvm/Support/raw_ostream.h"
 
 namespace slc {
 namespace passes {
 
 using namespace ir;
-
-DerivativeOptions &derivativeOptions() {
-  static DerivativeOptions Opts;
-  return Opts;
-}
-
-namespace {
-
-llvm::cl::opt<bool, true> ForceDerivsOpt(
-    "force-derivs", llvm::cl::desc("Mark every varying value as needing derivatives"),
-    llvm::cl::location(derivativeOptions().ForceDerivs));
-llvm::cl::opt<bool, true>
-    DerivStatsOpt("deriv-stats",
-                  llvm::cl::desc("Print how many values carry derivative information"),
-                  llvm::cl::location(derivativeOptions().PrintStats));
-llvm::cl::opt<bool, true>
-    PrintDerivsOpt("print-derivs",
-                   llvm::cl::desc("List the values the derivative analysis marks"),
-                   llvm::cl::location(derivativeOptions().PrintMarked));
-
-} // namespace
 
 llvm::StringRef builtinBaseName(llvm::StringRef Callee) {
   return Callee.split('.').first;
@@ -211,23 +189,23 @@ DerivativeStats derivativeStats(Module &M, bool Force) {
   return S;
 }
 
-bool runDerivativeAnalysis(Module &M) {
-  const DerivativeOptions &Opts = derivativeOptions();
-  if (!Opts.PrintStats && !Opts.PrintMarked)
+bool runDerivativeAnalysis(Module &M, const PassOptions &Opts) {
+  if (!Opts.PrintDerivStats && !Opts.PrintMarkedDerivs)
     return false;
+  llvm::raw_ostream &OS = Opts.report();
   DerivativeStats Total;
   for (auto &F : M.funcs()) {
     DerivativeInfo Info = analyzeDerivatives(*F, Opts.ForceDerivs);
-    if (Opts.PrintMarked)
-      printMarked(*F, Info, llvm::errs());
-    if (Opts.PrintStats)
-      llvm::errs() << "deriv-stats @" << F->name() << ": " << Info.Marked.size() << " of "
+    if (Opts.PrintMarkedDerivs)
+      printMarked(*F, Info, OS);
+    if (Opts.PrintDerivStats)
+      OS << "deriv-stats @" << F->name() << ": " << Info.Marked.size() << " of "
                    << Info.NumValues << " values carry derivatives\n";
     Total.Marked += Info.Marked.size();
     Total.Values += Info.NumValues;
   }
-  if (Opts.PrintStats)
-    llvm::errs() << "deriv-stats total: " << Total.Marked << " of " << Total.Values
+  if (Opts.PrintDerivStats)
+    OS << "deriv-stats total: " << Total.Marked << " of " << Total.Values
                  << " values carry derivatives\n";
   return false;
 }

@@ -59,6 +59,7 @@
 #define SLC_PASSES_DERIVATIVEANALYSIS_H
 
 #include "ir/IR.h"
+#include "passes/PassManager.h"
 
 #include "llvm/ADT/DenseSet.h"
 #include "llvm/ADT/StringRef.h"
@@ -69,16 +70,6 @@
 
 namespace slc {
 namespace passes {
-
-/// Process-wide debugging switches of the derivative passes (slc / slc-opt flags
-/// -force-derivs, -deriv-stats, -print-derivs). The derivative method itself is
-/// configuration: the module's ArithConfig (ir/ArithConfig.h).
-struct DerivativeOptions {
-  bool ForceDerivs = false; ///< Mark every varying value.
-  bool PrintStats = false;  ///< derivative-analysis prints the counts to stderr.
-  bool PrintMarked = false; ///< derivative-analysis lists the marked values.
-};
-DerivativeOptions &derivativeOptions();
 
 /// What a builtin consumes derivatives of (from Builtins.def).
 struct DerivativeUse {
@@ -113,8 +104,9 @@ struct DerivativeStats {
 };
 DerivativeStats derivativeStats(ir::Module &M, bool Force);
 
-/// The `derivative-analysis` pass: reports (see the options); never changes \p M.
-bool runDerivativeAnalysis(ir::Module &M);
+/// The `derivative-analysis` pass: reports the marked values (\p Opts'
+/// PrintDerivStats, PrintMarkedDerivs, with ForceDerivs applied); never changes \p M.
+bool runDerivativeAnalysis(ir::Module &M, const PassOptions &Opts = {});
 
 } // namespace passes
 } // namespace slc

@@ -400,12 +400,12 @@ Value *expandFilterstep(IRBuilder &B, const Op &Call,
   return B.call("filterstep.ffff_", {Call.operand(0), B.sub(S, Half), B.add(S, Half)}, FT);
 }
 
-bool expandDerivatives(Module &M) {
+bool expandDerivatives(Module &M, const PassOptions &Opts) {
   if (M.config().ad())
-    return expandDerivativesAD(M);
+    return expandDerivativesAD(M, Opts);
   bool Changed = false;
   for (auto &F : M.funcs())
-    Changed |= FuncExpander(*F, analyzeDerivatives(*F, derivativeOptions().ForceDerivs))
+    Changed |= FuncExpander(*F, analyzeDerivatives(*F, Opts.ForceDerivs))
                    .run();
   return Changed;
 }

@@ -87,6 +87,7 @@
 #define SLC_PASSES_DERIVATIVEEXPANSION_H
 
 #include "ir/IR.h"
+#include "passes/PassManager.h"
 
 #include "llvm/ADT/STLFunctionalExtras.h"
 
@@ -96,12 +97,12 @@ class IRBuilder;
 }
 namespace passes {
 
-/// Expands the derivatives of \p M (dd, or ad when M.config().ad());
-/// returns whether anything changed.
-bool expandDerivatives(ir::Module &M);
+/// Expands the derivatives of \p M (dd, or ad when M.config().ad()), of every
+/// varying value under \p Opts.ForceDerivs; returns whether anything changed.
+bool expandDerivatives(ir::Module &M, const PassOptions &Opts = {});
 
 /// The `ad` expansion alone (DerivativeExpansionAD.cpp).
-bool expandDerivativesAD(ir::Module &M);
+bool expandDerivativesAD(ir::Module &M, const PassOptions &Opts = {});
 
 /// Is \p O the call the lowering leaves for filterstep over its argument's own
 /// width, `filterstep.fff_(edge, s)` or `filterstep.fff_(edge, s, "width", w)`?

@@ -540,11 +540,11 @@ private:
 
 } // namespace
 
-bool expandDerivativesAD(Module &M) {
+bool expandDerivativesAD(Module &M, const PassOptions &Opts) {
   bool Changed = false;
   for (auto &F : M.funcs())
     Changed |=
-        ADExpander(*F, analyzeDerivatives(*F, derivativeOptions().ForceDerivs)).run();
+        ADExpander(*F, analyzeDerivatives(*F, Opts.ForceDerivs)).run();
   return Changed;
 }
 

@@ -28,7 +28,7 @@ namespace passes {
 
 const std::vector<PassInfo> &registeredPasses() {
   static const std::vector<PassInfo> Table = {
-#define SLC_PASS(Name, Entry, Header, Desc) {Name, Desc, &Entry},
+#define SLC_PASS(Name, Entry, Header, Desc) {Name, Desc, passRunner(&Entry)},
 #include "passes/Passes.def"
   };
   return Table;
@@ -71,7 +71,7 @@ bool PassManager::shouldPrintAfter(llvm::StringRef Name) const {
 
 bool PassManager::run(ir::Module &M, llvm::raw_ostream &Dump, llvm::raw_ostream &Errs) {
   for (const PassInfo *P : Passes) {
-    P->Run(M);
+    P->Run(M, Opts.Pass);
     if (shouldPrintAfter(P->Name)) {
       Dump << "// -----// IR Dump After " << P->Name << " //----- //\n";
       ir::printModule(M, Dump);

@@ -15,17 +15,39 @@
 #include "llvm/ADT/StringRef.h"
 #include "llvm/Support/raw_ostream.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace slc {
 namespace passes {
 
+/// The choices of single passes for one compilation, handed to every pass by the
+/// PassManager (the arithmetic configuration is the module's: ir::Module::config).
+/// They are the derivative passes' debugging switches (slc / slc-opt
+/// -force-derivs, -deriv-stats, -print-derivs, registered by driver/ToolOptions.h).
+struct PassOptions {
+  bool ForceDerivs = false;      ///< derivative analysis marks every varying value.
+  bool PrintDerivStats = false;  ///< derivative-analysis prints the counts.
+  bool PrintMarkedDerivs = false; ///< derivative-analysis lists the marked values.
+  /// Where derivative-analysis prints (stderr when null).
+  llvm::raw_ostream *Report = nullptr;
+  llvm::raw_ostream &report() const { return Report ? *Report : llvm::errs(); }
+};
+
+/// A pass's entry point as the PassManager calls it.
+using PassRunner = std::function<bool(ir::Module &, const PassOptions &)>;
+/// Entry points take the module, and the options when they have any.
+inline PassRunner passRunner(bool (*Fn)(ir::Module &)) {
+  return [Fn](ir::Module &M, const PassOptions &) { return Fn(M); };
+}
+inline PassRunner passRunner(bool (*Fn)(ir::Module &, const PassOptions &)) { return Fn; }
+
 /// A registered pass.
 struct PassInfo {
   const char *Name;
   const char *Description;
-  bool (*Run)(ir::Module &);
+  PassRunner Run;
 };
 
 /// All passes of Passes.def, in table order.
@@ -34,11 +56,12 @@ const std::vector<PassInfo> &registeredPasses();
 const PassInfo *lookupPass(llvm::StringRef Name);
 
 /// Instrumentation options (slc-opt's and slc's -print-after-all, -print-after=,
-/// -verify-each).
+/// -verify-each) and the options the passes receive.
 struct PassManagerOptions {
   bool PrintAfterAll = false;
   std::vector<std::string> PrintAfter;
   bool VerifyEach = false;
+  PassOptions Pass;
 };
 
 /// Runs a sequence of passes.

@@ -111,6 +111,7 @@ bool buildPasses(passes::PassManager &PM) {
 int main(int argc, char **argv) {
   InitLLVM X(argc, argv);
   ArithOpts(); // -deriv, -loop-cap (driver/ToolOptions.h)
+  const driver::ToolPassOptions &PO = driver::toolPassOptions(Category);
   cl::HideUnrelatedOptions(Category);
   cl::ParseCommandLineOptions(argc, argv, "slc IR optimizer\n");
   if (ListPasses) {
@@ -123,6 +124,7 @@ int main(int argc, char **argv) {
   Opts.PrintAfterAll = PrintAfterAll;
   Opts.PrintAfter.assign(PrintAfter.begin(), PrintAfter.end());
   Opts.VerifyEach = VerifyEach;
+  Opts.Pass = PO.get();
   passes::PassManager PM(Opts);
   if (!buildPasses(PM))
     return 1;

@@ -1,10 +1,10 @@
 //===- tools/slc/slc.cpp - the slc command line ------------------------------===//
 //
 // Command-line parsing for slc with llvm::cl; all the work is slc::runDriver
-// (driver/Driver.h). Options follow clang's spelling where one exists. -deriv and
-// -loop-cap are the tools' shared options (driver/ToolOptions.h); the derivative
-// passes' debugging switches (-force-derivs, -deriv-stats, -print-derivs) live in
-// the pass library and -stats in LLVM's; --help shows them with slc's own.
+// (driver/Driver.h). Options follow clang's spelling where one exists. -deriv,
+// -loop-cap and the derivative passes' debugging switches (-force-derivs,
+// -deriv-stats, -print-derivs) are the tools' shared options
+// (driver/ToolOptions.h); -stats is LLVM's, which --help shows with slc's own.
 //
 //===----------------------------------------------------------------------===//
 
@@ -91,11 +91,11 @@ static void printVersion(llvm::raw_ostream &OS) {
   OS << "slc " << SLC_VERSION_STRING << " (LLVM " << LLVM_VERSION_STRING << ")\n";
 }
 
-/// Options registered by the pass library (passes/) or by LLVM that belong in slc's
-/// --help: put into slc's category so HideUnrelatedOptions keeps them.
+/// Options registered by LLVM that belong in slc's --help: put into slc's
+/// category so HideUnrelatedOptions keeps them.
 static void showLibraryOptions() {
   llvm::StringMap<cl::Option *> &Opts = cl::getRegisteredOptions();
-  for (const char *Name : {"force-derivs", "deriv-stats", "print-derivs", "stats"}) {
+  for (const char *Name : {"stats"}) {
     auto It = Opts.find(Name);
     if (It == Opts.end())
       continue;
@@ -112,6 +112,7 @@ int main(int Argc, char **Argv) {
   llvm::InitLLVM X(Argc, Argv);
   showLibraryOptions();
   const slc::driver::ToolArithOptions &AO = slc::driver::toolArithOptions(SlcCategory);
+  const slc::driver::ToolPassOptions &PO = slc::driver::toolPassOptions(SlcCategory);
   cl::HideUnrelatedOptions(SlcCategory);
   cl::SetVersionPrinter(printVersion);
   cl::ParseCommandLineOptions(Argc, Argv,
@@ -139,6 +140,7 @@ int main(int Argc, char **Argv) {
   Opts.PrintAfterAll = PrintAfterAll;
   Opts.PrintAfter = PrintAfter;
   Opts.VerifyEach = VerifyEach;
+  Opts.Pass = PO.get();
   // -stats is LLVM's own option (registered by the Support library); slc reads it.
   Opts.Stats = llvm::AreStatisticsEnabled();
   return slc::runDriver(Opts, slc::driver::runBackend);
