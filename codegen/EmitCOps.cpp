@@ -687,6 +687,16 @@ void Emitter::emitInputDeriv(const ir::Op &O) {
 }
 
 void Emitter::emitOp(const ir::Op &O) {
+  switch (O.info().Family) {
+  case ir::OpFamily::Aggregate:
+    return emitAggregate(O);
+  case ir::OpFamily::Transform:
+    return emitTransform(O);
+  case ir::OpFamily::Light:
+    return emitLightOp(O);
+  default:
+    break;
+  }
   switch (O.code()) {
   case OpCode::Constant:
     return emitConstant(O);
@@ -724,24 +734,10 @@ void Emitter::emitOp(const ir::Op &O) {
     return emitStream(O);
   case OpCode::CallFunc:
     return fail("call.func of @" + O.symbol() + " left after inlining");
-  case OpCode::Triple:
-  case OpCode::Matrix:
-  case OpCode::Array:
-  case OpCode::Cast:
-  case OpCode::Extract:
-  case OpCode::Insert:
-    return emitAggregate(O);
-  case OpCode::Transform:
-  case OpCode::CTransform:
-    return emitTransform(O);
   case OpCode::If:
     return emitIf(O);
   case OpCode::Loop:
     return emitLoop(O);
-  case OpCode::Illuminance:
-  case OpCode::Illuminate:
-  case OpCode::Solar:
-    return emitLightOp(O);
   default:
     return emitTemplated(O);
   }

@@ -213,19 +213,6 @@ void Emitter::emitWeightedIfFlags(const ir::Op &O, const std::string &W) {
   line("}");
 }
 
-/// True for ops that run more than once per evaluation (loops, light loops).
-static bool isRepeating(const ir::Op &O) {
-  switch (O.code()) {
-  case OpCode::Loop:
-  case OpCode::Illuminance:
-  case OpCode::Illuminate:
-  case OpCode::Solar:
-    return true;
-  default:
-    return false;
-  }
-}
-
 /// Candidate values for a fresh symbol: varying nonaffine floats whose op runs at
 /// most once per evaluation (not inside a loop or light loop: DESIGN 11, a slot
 /// restarted in iteration k+1 while iteration k's value is live would identify
@@ -234,7 +221,7 @@ static void collectCandidates(const ir::Region &R,
                               std::vector<std::pair<unsigned, const ir::Value *>> &Out,
                               const llvm::DenseMap<const ir::Value *, unsigned> &Uses) {
   for (const auto &O : R.ops()) {
-    if (isRepeating(*O))
+    if (ir::isIterating(O->code()))
       continue;
     for (unsigned I = 0; I < O->numRegions(); ++I)
       collectCandidates(O->region(I), Out, Uses);

@@ -14,10 +14,18 @@ namespace slc {
 namespace ir {
 
 namespace {
+/// The names of the Weight column as OpCode values; None: no weight form.
+namespace weight_column {
+#define SLC_OP(Enum, ...) constexpr int Enum = static_cast<int>(OpCode::Enum);
+#include "ir/Ops.def"
+constexpr int None = -1;
+} // namespace weight_column
+
 const OpInfo OpTable[] = {
-#define SLC_OP(Enum, Mn, Min, Max, Res, Pure, Eff, Comm, Fold, Aff, Deriv, Reg, Term) \
-  {Mn,    Min,          Max,      Res,       Pure != 0,         Eff != 0,            \
-   Comm != 0, Fold != 0, AffineClass::Aff, DerivRule::Deriv, Reg, Term != 0},
+#define SLC_OP(Enum, Mn, F, Min, Max, Res, Pure, Eff, Comm, Fold, Aff, Der, Reg, R, W) \
+  {Mn, OpFamily::F, Min, Max, Res, Pure != 0, Eff != 0, Comm != 0, Fold != 0,          \
+   AffineClass::Aff, DerivRule::Der, Reg, OpFamily::F == OpFamily::Terminator,         \
+   Relation::R, weight_column::W},
 #include "ir/Ops.def"
 };
 
@@ -47,6 +55,39 @@ bool lookupOpCode(const std::string &Mnemonic, OpCode &Code) {
       Code = static_cast<OpCode>(I);
       return true;
     }
+  return false;
+}
+
+bool isBinaryArith(OpCode Code) {
+  return opFamily(Code) == OpFamily::Arith && opInfo(Code).MinOperands == 2;
+}
+
+bool isWeightOp(OpCode Code) {
+  OpFamily F = opFamily(Code);
+  return F == OpFamily::WeightCompare || F == OpFamily::WeightBool;
+}
+
+bool isIterating(OpCode Code) {
+  OpFamily F = opFamily(Code);
+  return F == OpFamily::Loop || F == OpFamily::Light;
+}
+
+std::optional<OpCode> weightFormOf(OpCode Code) {
+  int W = opInfo(Code).WeightForm;
+  return W < 0 ? std::nullopt : std::optional<OpCode>(static_cast<OpCode>(W));
+}
+
+bool relationHolds(Relation R, double X, double Y) {
+  switch (R) {
+  case Relation::Lt: return X < Y;
+  case Relation::Le: return X <= Y;
+  case Relation::Gt: return X > Y;
+  case Relation::Ge: return X >= Y;
+  case Relation::Eq: return X == Y;
+  case Relation::Ne: return X != Y;
+  case Relation::None: break;
+  }
+  assert(false && "relationHolds of an op that is no comparison");
   return false;
 }
 

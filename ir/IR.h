@@ -28,7 +28,8 @@
 // verifier only checks consistency (a uniform value never depends on a varying one);
 // passes/Uniformity computes the least consistent assignment.
 //
-// Op families (the full list with properties is Ops.def):
+// Op families (the full list with properties is Ops.def; its Family column names them
+// and the queries below derive from it):
 //  - `constant` literal; `global NAME` reads a shading global; `store.global NAME, v`
 //    and `store.output %param, v` write a global or a shader's output parameter
 //    (the last store in program order wins).
@@ -93,6 +94,7 @@
 #include <functional>
 #include <list>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -101,11 +103,17 @@ namespace ir {
 
 /// The operation codes, one per row of Ops.def.
 enum class OpCode : uint8_t {
-#define SLC_OP(Enum, Mn, Min, Max, Res, Pure, Eff, Comm, Fold, Aff, Deriv, Reg, Term) \
-  Enum,
+#define SLC_OP(Enum, ...) Enum,
 #include "ir/Ops.def"
 };
 
+/// The group of ops that passes treat alike (Ops.def column Family).
+enum class OpFamily : uint8_t {
+  Leaf, Store, Arith, Vector, Aggregate, Transform, Compare, Bool, WeightCompare,
+  WeightBool, Merge, Call, Branch, Loop, Light, Host, LoopCap, Terminator
+};
+/// The relation a comparison tests, operand 0 to operand 1 (Ops.def column Rel).
+enum class Relation : uint8_t { None, Lt, Le, Gt, Ge, Eq, Ne };
 /// How range arithmetic treats an op (Ops.def column Affine).
 enum class AffineClass : uint8_t { A, N, X };
 /// Derivative rule of an op (Ops.def column Deriv).
@@ -114,13 +122,16 @@ enum class DerivRule : uint8_t { None, Linear, Product, Quotient, Chain, Special
 /// Static properties of an opcode, read from Ops.def.
 struct OpInfo {
   const char *Mnemonic;
+  OpFamily Family;
   int MinOperands, MaxOperands; ///< MaxOperands -1: unbounded.
   int NumResults;               ///< -1: variadic.
   bool Pure, Effects, Commutative, Foldable;
   AffineClass Affine;
   DerivRule Deriv;
   unsigned NumRegions;
-  bool Terminator;
+  bool Terminator; ///< Family Terminator: the op ends its region.
+  Relation Rel;
+  int WeightForm; ///< The Weight column as an OpCode value; -1: none.
 };
 
 /// Properties of \p Code.
@@ -129,6 +140,24 @@ const OpInfo &opInfo(OpCode Code);
 const char *opName(OpCode Code);
 /// Looks a mnemonic up; returns false if there is no such op.
 bool lookupOpCode(const std::string &Mnemonic, OpCode &Code);
+
+/// The family of \p Code, e.g. OpFamily::Compare for cmp.lt.
+inline OpFamily opFamily(OpCode Code) { return opInfo(Code).Family; }
+/// True for add, sub, mul, div, mod: the componentwise binary arithmetic.
+bool isBinaryArith(OpCode Code);
+/// True for the ops whose values are weights in [0, 1]: weight.lt .. weight.ne and
+/// weight.and/or/not (families WeightCompare and WeightBool; blend is a merge).
+bool isWeightOp(OpCode Code);
+/// True for the region ops that thread iteration arguments through their regions
+/// and may run them more than once: loop and the light ops.
+bool isIterating(OpCode Code);
+/// The weight form of a boolean op (cmp.lt -> weight.lt, bool.and -> weight.and,
+/// select -> blend); nothing for every other op.
+std::optional<OpCode> weightFormOf(OpCode Code);
+/// True for the relations Eq and Ne (which compare every component, or strings).
+inline bool isEquality(Relation R) { return R == Relation::Eq || R == Relation::Ne; }
+/// Whether \p X R \p Y holds (R one of Lt .. Ne).
+bool relationHolds(Relation R, double X, double Y);
 
 /// Base kinds of types.
 enum class TypeKind : uint8_t {

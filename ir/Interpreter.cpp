@@ -224,6 +224,9 @@ private:
   }
 
   void runValueOp(const Op &O);
+  /// The ops of no family runValueOp evaluates as one; false when the result is set
+  /// already (select) or the op cannot be interpreted.
+  bool runOtherValueOp(const Op &O, std::vector<double> &Out);
   bool runArith(const Op &O, std::vector<double> &Out);
   bool runCompare(const Op &O, double &Out);
   bool runAggregate(const Op &O, std::vector<double> &Out);
@@ -269,14 +272,9 @@ bool Interp::runCompare(const Op &O, double &Out) {
       Equal &= comp(O, 0, I) == comp(O, 1, I);
   }
   double X = A.Numbers.empty() ? 0 : A.Numbers[0], Y = B.Numbers.empty() ? 0 : B.Numbers[0];
-  switch (O.code()) {
-  case OpCode::CmpLt: case OpCode::WeightLt: Out = X < Y; return true;
-  case OpCode::CmpLe: case OpCode::WeightLe: Out = X <= Y; return true;
-  case OpCode::CmpGt: case OpCode::WeightGt: Out = X > Y; return true;
-  case OpCode::CmpGe: case OpCode::WeightGe: Out = X >= Y; return true;
-  case OpCode::CmpEq: case OpCode::WeightEq: Out = Equal; return true;
-  default: Out = !Equal; return true; // ne
-  }
+  Relation Rel = O.info().Rel;
+  Out = isEquality(Rel) ? Equal == (Rel == Relation::Eq) : relationHolds(Rel, X, Y);
+  return true;
 }
 
 bool Interp::runAggregate(const Op &O, std::vector<double> &Out) {
@@ -307,13 +305,27 @@ bool Interp::runAggregate(const Op &O, std::vector<double> &Out) {
 
 void Interp::runValueOp(const Op &O) {
   std::vector<double> Out;
-  double W, X;
-  switch (O.code()) {
-  case OpCode::Add: case OpCode::Sub: case OpCode::Mul: case OpCode::Div:
-  case OpCode::Mod: case OpCode::Neg:
+  double X;
+  switch (O.info().Family) {
+  case OpFamily::Arith:
     if (!runArith(O, Out))
       return;
     break;
+  case OpFamily::Compare:
+  case OpFamily::WeightCompare:
+    runCompare(O, X);
+    Out = {X};
+    break;
+  default:
+    if (!runOtherValueOp(O, Out))
+      return;
+  }
+  set(O.result(), std::move(Out));
+}
+
+bool Interp::runOtherValueOp(const Op &O, std::vector<double> &Out) {
+  double W, X;
+  switch (O.code()) {
   case OpCode::Dot:
     Out = {comp(O, 0, 0) * comp(O, 1, 0) + comp(O, 0, 1) * comp(O, 1, 1) +
            comp(O, 0, 2) * comp(O, 1, 2)};
@@ -324,9 +336,7 @@ void Interp::runValueOp(const Op &O) {
            comp(O, 0, 0) * comp(O, 1, 1) - comp(O, 0, 1) * comp(O, 1, 0)};
     break;
   case OpCode::Extract: case OpCode::Insert:
-    if (!runAggregate(O, Out))
-      return;
-    break;
+    return runAggregate(O, Out);
   case OpCode::Triple: case OpCode::Array: case OpCode::Matrix:
     for (unsigned I = 0; I < O.numOperands(); ++I)
       Out.insert(Out.end(), num(O, I).begin(), num(O, I).end());
@@ -349,13 +359,6 @@ void Interp::runValueOp(const Op &O) {
       Out = num(O, 0);
     }
     break;
-  case OpCode::CmpLt: case OpCode::CmpLe: case OpCode::CmpGt: case OpCode::CmpGe:
-  case OpCode::CmpEq: case OpCode::CmpNe: case OpCode::WeightLt: case OpCode::WeightLe:
-  case OpCode::WeightGt: case OpCode::WeightGe: case OpCode::WeightEq:
-  case OpCode::WeightNe:
-    runCompare(O, X);
-    Out = {X};
-    break;
   case OpCode::BoolAnd: Out = {double(num(O, 0)[0] != 0 && num(O, 1)[0] != 0)}; break;
   case OpCode::BoolOr: Out = {double(num(O, 0)[0] != 0 || num(O, 1)[0] != 0)}; break;
   case OpCode::BoolNot: Out = {double(num(O, 0)[0] == 0)}; break;
@@ -376,12 +379,11 @@ void Interp::runValueOp(const Op &O) {
     break;
   case OpCode::Select:
     Env[O.result()] = Env[O.operand(num(O, 0)[0] != 0 ? 1 : 2)];
-    return;
+    return false;
   default:
-    fail(std::string("cannot interpret '") + O.name() + "'");
-    return;
+    return fail(std::string("cannot interpret '") + O.name() + "'");
   }
-  set(O.result(), std::move(Out));
+  return true;
 }
 
 std::string formatValue(const RunValue &V) {

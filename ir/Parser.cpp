@@ -448,14 +448,12 @@ private:
   /// if-regions ::= region 'else' region; loop-regions ::= region 'do' region;
   /// light-regions ::= region
   bool parseOpRegions(Op &O) {
-    switch (O.code()) {
-    case OpCode::If:
+    switch (O.info().Family) {
+    case OpFamily::Branch:
       return parseRegion(O.region(0)) && expectWord("else") && parseRegion(O.region(1));
-    case OpCode::Loop:
+    case OpFamily::Loop:
       return parseRegion(O.region(0)) && expectWord("do") && parseRegion(O.region(1));
-    case OpCode::Illuminance:
-    case OpCode::Illuminate:
-    case OpCode::Solar:
+    case OpFamily::Light:
       return parseRegion(O.region(0));
     default:
       return true;

@@ -169,9 +169,8 @@ std::string checkGlobal(const Op &O, const Type &T, bool Store) {
 }
 
 std::string checkCompare(const Op &O, const Types &In, const Type &R, TypeKind Want) {
-  bool Equality = O.code() == OpCode::CmpEq || O.code() == OpCode::CmpNe ||
-                  O.code() == OpCode::WeightEq || O.code() == OpCode::WeightNe;
-  bool Ok = Equality ? sameOrPromoted(In[0], In[1]) : In[0].isFloat() && In[1].isFloat();
+  bool Ok = isEquality(O.info().Rel) ? sameOrPromoted(In[0], In[1])
+                                      : In[0].isFloat() && In[1].isFloat();
   if (!Ok)
     return std::string("operands ") + In[0].shapeStr() + " and " + In[1].shapeStr() +
            " are not valid for '" + O.name() + "'";
@@ -225,26 +224,20 @@ std::string checkIterArgs(const Op &O) {
 }
 
 std::string checkValueOp(const Op &O, const Types &In, const Type &R) {
+  if (isBinaryArith(O.code()))
+    return checkArith(O, In, R);
+  if (O.info().Family == OpFamily::Host) {
+    if (In[0].Kind == TypeKind::String || In[0].Kind == TypeKind::Bool)
+      return got("numeric", 0, In[0]);
+    return expectResult(R, In[0]);
+  }
   switch (O.code()) {
   case OpCode::Constant:
     return checkLiteral(O, R);
   case OpCode::Global:
     return checkGlobal(O, R, false);
-  case OpCode::Add:
-  case OpCode::Sub:
-  case OpCode::Mul:
-  case OpCode::Div:
-  case OpCode::Mod:
-    return checkArith(O, In, R);
   case OpCode::Neg:
     return isNumeric(In[0]) ? expectResult(R, In[0]) : got("numeric", 0, In[0]);
-  case OpCode::StreamU:
-  case OpCode::StreamV:
-  case OpCode::InputDu:
-  case OpCode::InputDv:
-    if (In[0].Kind == TypeKind::String || In[0].Kind == TypeKind::Bool)
-      return got("numeric", 0, In[0]);
-    return expectResult(R, In[0]);
   case OpCode::Unbounded: // of a bool: either value (loop conversion past the cap)
     if (In[0].Kind == TypeKind::String)
       return got("numeric or bool", 0, In[0]);
@@ -289,34 +282,32 @@ std::string checkValueOp(const Op &O, const Types &In, const Type &R) {
   }
 }
 
+/// The kind of condition an op of family \p F produces: bool (cmp.*, bool.*) or a
+/// float weight (weight.*); Void for the other families.
+TypeKind conditionKind(OpFamily F) {
+  switch (F) {
+  case OpFamily::Compare:
+  case OpFamily::Bool:
+    return TypeKind::Bool;
+  case OpFamily::WeightCompare:
+  case OpFamily::WeightBool:
+    return TypeKind::Float;
+  default:
+    return TypeKind::Void;
+  }
+}
+
 std::string checkConditionOps(const Op &O, const Types &In, const Type &R) {
-  switch (O.code()) {
-  case OpCode::CmpLt:
-  case OpCode::CmpLe:
-  case OpCode::CmpGt:
-  case OpCode::CmpGe:
-  case OpCode::CmpEq:
-  case OpCode::CmpNe:
-    return checkCompare(O, In, R, TypeKind::Bool);
-  case OpCode::WeightLt:
-  case OpCode::WeightLe:
-  case OpCode::WeightGt:
-  case OpCode::WeightGe:
-  case OpCode::WeightEq:
-  case OpCode::WeightNe:
-    return checkCompare(O, In, R, TypeKind::Float);
-  case OpCode::BoolAnd:
-  case OpCode::BoolOr:
-  case OpCode::BoolNot:
-    return checkLogic(In, R, TypeKind::Bool);
-  case OpCode::WeightAnd:
-  case OpCode::WeightOr:
-  case OpCode::WeightNot:
-    return checkLogic(In, R, TypeKind::Float);
-  case OpCode::Blend:
-    return checkChoice(In, R, TypeKind::Float);
-  case OpCode::Select:
-    return checkChoice(In, R, TypeKind::Bool);
+  switch (O.info().Family) {
+  case OpFamily::Compare:
+  case OpFamily::WeightCompare:
+    return checkCompare(O, In, R, conditionKind(O.info().Family));
+  case OpFamily::Bool:
+  case OpFamily::WeightBool:
+    return checkLogic(In, R, conditionKind(O.info().Family));
+  case OpFamily::Merge:
+    return checkChoice(In, R,
+                       O.code() == OpCode::Blend ? TypeKind::Float : TypeKind::Bool);
   default:
     return "";
   }
@@ -329,6 +320,11 @@ std::string checkOpTypes(const Op &O) {
   for (Value *V : O.operands())
     In.push_back(V->type());
   Type R = O.numResults() ? O.result()->type() : Type();
+  if (O.info().Family == OpFamily::Light) {
+    if (std::string E = checkLightOperands(O, In); !E.empty())
+      return E;
+    return checkIterArgs(O);
+  }
   switch (O.code()) {
   case OpCode::StoreGlobal:
     return checkGlobal(O, In[0], true);
@@ -339,12 +335,6 @@ std::string checkOpTypes(const Op &O) {
     return In[0].isBool() || (In[0].isFloat() && In[0].isVarying()) ? ""
                                                                     : got("a bool", 0, In[0]);
   case OpCode::Loop:
-    return checkIterArgs(O);
-  case OpCode::Illuminance:
-  case OpCode::Illuminate:
-  case OpCode::Solar:
-    if (std::string E = checkLightOperands(O, In); !E.empty())
-      return E;
     return checkIterArgs(O);
   case OpCode::Call:
   case OpCode::CallFunc:
@@ -369,13 +359,11 @@ bool inferResultType(OpCode Code, const std::vector<Value *> &Operands, Type &Re
     Result = T.withDetail(D);
     return T.Kind != TypeKind::Void;
   };
-  switch (Code) {
-  case OpCode::Add:
-  case OpCode::Sub:
-  case OpCode::Mul:
-  case OpCode::Div:
-  case OpCode::Mod:
+  if (isBinaryArith(Code))
     return In.size() == 2 && Set(arithShape(In[0], In[1], Code));
+  if (TypeKind K = conditionKind(opFamily(Code)); K != TypeKind::Void)
+    return Set(Type(K));
+  switch (Code) {
   case OpCode::Neg:
   case OpCode::Cross:
   case OpCode::Insert:
@@ -386,26 +374,7 @@ bool inferResultType(OpCode Code, const std::vector<Value *> &Operands, Type &Re
   case OpCode::Unbounded:
     return !In.empty() && Set(In[0]);
   case OpCode::Dot:
-  case OpCode::WeightLt:
-  case OpCode::WeightLe:
-  case OpCode::WeightGt:
-  case OpCode::WeightGe:
-  case OpCode::WeightEq:
-  case OpCode::WeightNe:
-  case OpCode::WeightAnd:
-  case OpCode::WeightOr:
-  case OpCode::WeightNot:
     return Set(Type(TypeKind::Float));
-  case OpCode::CmpLt:
-  case OpCode::CmpLe:
-  case OpCode::CmpGt:
-  case OpCode::CmpGe:
-  case OpCode::CmpEq:
-  case OpCode::CmpNe:
-  case OpCode::BoolAnd:
-  case OpCode::BoolOr:
-  case OpCode::BoolNot:
-    return Set(Type(TypeKind::Bool));
   case OpCode::Extract:
     if (In.empty())
       return false;

@@ -191,35 +191,30 @@ private:
     }
   }
 
+  // Only the ops Ops.def marks foldable (Fold column): mod is arithmetic but has no
+  // exact rule here.
   std::optional<Literal> foldToLiteral(const Op &O) {
-    switch (O.code()) {
-    case OpCode::Add:
-    case OpCode::Sub:
-    case OpCode::Mul:
-    case OpCode::Div:
-    case OpCode::Neg:
+    if (!O.info().Foldable)
+      return std::nullopt;
+    switch (O.info().Family) {
+    case OpFamily::Arith:
       return foldArith(O);
-    case OpCode::CmpLt:
-    case OpCode::CmpLe:
-    case OpCode::CmpGt:
-    case OpCode::CmpGe:
-    case OpCode::CmpEq:
-    case OpCode::CmpNe:
-    case OpCode::WeightLt:
-    case OpCode::WeightLe:
-    case OpCode::WeightGt:
-    case OpCode::WeightGe:
-    case OpCode::WeightEq:
-    case OpCode::WeightNe:
+    case OpFamily::Compare:
+    case OpFamily::WeightCompare:
       return foldCompare(O);
-    case OpCode::BoolAnd:
-    case OpCode::BoolOr:
-    case OpCode::BoolNot:
+    case OpFamily::Bool:
       return foldBoolLogic(O);
-    case OpCode::WeightAnd:
-    case OpCode::WeightOr:
-    case OpCode::WeightNot:
+    case OpFamily::WeightBool:
       return foldWeightLogic(O);
+    case OpFamily::Aggregate:
+      return foldAggregate(O);
+    default:
+      return std::nullopt;
+    }
+  }
+
+  std::optional<Literal> foldAggregate(const Op &O) {
+    switch (O.code()) {
     case OpCode::Triple:
       return foldTriple(O);
     case OpCode::Cast:
@@ -277,30 +272,16 @@ private:
     const Literal *LA = constantOf(A), *LB = constantOf(B);
     if (!LA || !LB)
       return std::nullopt;
-    bool Equality = O.code() == OpCode::CmpEq || O.code() == OpCode::CmpNe ||
-                    O.code() == OpCode::WeightEq || O.code() == OpCode::WeightNe;
-    bool Negate = O.code() == OpCode::CmpNe || O.code() == OpCode::WeightNe;
+    Relation Rel = O.info().Rel;
+    bool Negate = Rel == Relation::Ne;
     if (A->type().isString() && B->type().isString())
       return (LA->Str == LB->Str) != Negate;
     unsigned N = std::max(A->type().scalarCount(), B->type().scalarCount());
-    if (!Equality) {
+    if (!isEquality(Rel)) {
       if (!A->type().isFloat() || !B->type().isFloat() || !allFinite(LA->Numbers) ||
           !allFinite(LB->Numbers))
         return std::nullopt;
-      double X = LA->Numbers[0], Y = LB->Numbers[0];
-      switch (O.code()) {
-      case OpCode::CmpLt:
-      case OpCode::WeightLt:
-        return X < Y;
-      case OpCode::CmpLe:
-      case OpCode::WeightLe:
-        return X <= Y;
-      case OpCode::CmpGt:
-      case OpCode::WeightGt:
-        return X > Y;
-      default:
-        return X >= Y;
-      }
+      return relationHolds(Rel, LA->Numbers[0], LB->Numbers[0]);
     }
     std::optional<Numbers> CA = components(A, N), CB = components(B, N);
     if (!CA || !CB)

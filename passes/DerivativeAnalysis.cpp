@@ -224,22 +224,16 @@ private:
   }
 
   void markInputsOfResult(const Op &O, unsigned I) {
-    switch (O.code()) {
-    case OpCode::If:
-      mark(O.operand(0));
-      markYielded(O.region(0), I);
-      markYielded(O.region(1), I);
-      return;
-    case OpCode::Loop:
-    case OpCode::Illuminance:
-    case OpCode::Illuminate:
-    case OpCode::Solar:
-      mark(O.iterArg(I));
-      return;
-    default:
+    if (isIterating(O.code()))
+      return mark(O.iterArg(I));
+    if (O.code() != OpCode::If) {
       for (Value *Operand : O.operands())
         mark(Operand);
+      return;
     }
+    mark(O.operand(0));
+    markYielded(O.region(0), I);
+    markYielded(O.region(1), I);
   }
 
   void markInputsOfIterArg(const Op &O, unsigned I) {

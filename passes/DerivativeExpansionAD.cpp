@@ -257,14 +257,10 @@ private:
       return nullptr;
     default:
       if (O.result()->type().isBool() || O.info().Deriv == DerivRule::None ||
-          isWeight(O.code()))
+          isWeightOp(O.code()))
         return nullptr; // booleans and step weights: derivative 0 almost everywhere
       return fallback(B, O, "op '" + std::string(O.name()) + "'");
     }
-  }
-
-  static bool isWeight(OpCode C) {
-    return C >= OpCode::WeightLt && C <= OpCode::WeightNot;
   }
 
   /// A point's derivative transforms as a vector (no translation).

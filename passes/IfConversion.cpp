@@ -22,40 +22,6 @@ namespace {
 
 bool isVaryingBool(const Value *V) { return V->type().isBool() && V->isVarying(); }
 
-/// The weight op of a comparison or logic op; false if \p C is none.
-bool weightCodeOf(OpCode C, OpCode &W) {
-  switch (C) {
-  case OpCode::CmpLt: W = OpCode::WeightLt; return true;
-  case OpCode::CmpLe: W = OpCode::WeightLe; return true;
-  case OpCode::CmpGt: W = OpCode::WeightGt; return true;
-  case OpCode::CmpGe: W = OpCode::WeightGe; return true;
-  case OpCode::CmpEq: W = OpCode::WeightEq; return true;
-  case OpCode::CmpNe: W = OpCode::WeightNe; return true;
-  case OpCode::BoolAnd: W = OpCode::WeightAnd; return true;
-  case OpCode::BoolOr: W = OpCode::WeightOr; return true;
-  case OpCode::BoolNot: W = OpCode::WeightNot; return true;
-  case OpCode::Select: W = OpCode::Blend; return true;
-  default: return false;
-  }
-}
-
-bool isWeightOp(OpCode C) {
-  switch (C) {
-  case OpCode::WeightLt:
-  case OpCode::WeightLe:
-  case OpCode::WeightGt:
-  case OpCode::WeightGe:
-  case OpCode::WeightEq:
-  case OpCode::WeightNe:
-  case OpCode::WeightAnd:
-  case OpCode::WeightOr:
-  case OpCode::WeightNot:
-    return true;
-  default:
-    return false;
-  }
-}
-
 /// Effects that would run twice (or in the wrong order) when both paths run.
 bool hasPathEffects(const Region &R) {
   for (auto &O : R.ops()) {
@@ -120,19 +86,15 @@ private:
   void replaceProducers() {
     std::vector<Op *> ToReplace;
     F.walk([&](Op &O) {
-      OpCode W;
-      if (!weightCodeOf(O.code(), W))
+      if (!weightFormOf(O.code()))
         return;
       bool Select = O.code() == OpCode::Select;
       if ((Select && O.operand(0)->type().isFloat()) ||
           (!Select && O.result()->type().isFloat()))
         ToReplace.push_back(&O);
     });
-    for (Op *O : ToReplace) {
-      OpCode W;
-      weightCodeOf(O->code(), W);
-      replaceWithCode(*O, W);
-    }
+    for (Op *O : ToReplace)
+      replaceWithCode(*O, *weightFormOf(O->code()));
   }
 
   void replaceWithCode(Op &Old, OpCode Code) {

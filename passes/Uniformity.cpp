@@ -99,6 +99,8 @@ private:
   void sweepOp(Op &O) {
     for (unsigned I = 0; I < O.numRegions(); ++I)
       sweepRegion(O.region(I));
+    if (isIterating(O.code()))
+      return sweepIterating(O);
     switch (O.code()) {
     case OpCode::Global: {
       const GlobalInfo *G = lookupGlobal(O.symbol());
@@ -106,11 +108,6 @@ private:
     }
     case OpCode::If:
       return sweepIf(O);
-    case OpCode::Loop:
-    case OpCode::Illuminance:
-    case OpCode::Illuminate:
-    case OpCode::Solar:
-      return sweepIterating(O);
     case OpCode::CallFunc:
       return sweepCallFunc(O);
     case OpCode::Return:
