@@ -11,6 +11,12 @@ add_test(NAME layering
 add_test(NAME layering-self-test
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check-layering.py --self-test)
 
+# slrt/affine_k_names.h is what scripts/gen-affine-k.py makes of the affine headers
+# (a function added to them and not to the mapping fails here).
+add_test(NAME affine-k-names
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/gen-affine-k.py --check
+          ${CMAKE_SOURCE_DIR}/runtime/include/slrt)
+
 # The installed package: a program built against `cmake --install` alone.
 add_test(NAME install-package
   COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/test-install.sh ${CMAKE_BINARY_DIR}
