@@ -121,7 +121,7 @@ ir::Value *Lowerer::lowerBuiltin(const CallExpr &E, const BuiltinOverload &O) {
                           unsupportedReason(O.Name));
     return nullptr;
   case BuiltinLowering::Derivative:
-    // The derivative-expansion pass expands them (passes/DerivativeExpansion.h).
+    // Calls the derivative-expansion pass expands (passes/DerivativeExpansion.h).
     if (O.Name == "filterstep" && O.Params.size() == 2)
       return lowerFilterstep(E);
     return lowerGenericCall(E, O);

@@ -50,8 +50,9 @@ std::string mangleBuiltin(const BuiltinOverload &O);
 enum class BuiltinLowering {
   Call,        ///< `call @NAME.SIG(...)`, implemented by the mode's runtime
   Op,          ///< an IR op: xcomp/setcomp/comp -> extract/insert, transforms
-  Derivative,  ///< divided differences (Du, Dv, Deriv, area, calculatenormal,
-               ///< filterstep with an implicit width)
+  Derivative,  ///< a call the derivative-expansion pass expands, never emitted (Du,
+               ///< Dv, Deriv, area, calculatenormal; filterstep over its own width
+               ///< as `filterstep.fff_`)
   Texture,     ///< `call @texture.f(name, channel, s, t)` and friends
   Unsupported, ///< no point-mode meaning yet: a diagnostic (unsupportedReason)
   Renderer,    ///< needs a renderer: a diagnostic
