@@ -22,6 +22,10 @@
 // At the end the mean widest-channel width of Ci per shader is printed for IA and
 // AA beside each other (the "AA tighter than IA" table of docs/sampler.md).
 //
+// SLC_SOUNDNESS_EXTRA_DIRS=dir1:dir2 adds the .sl files of those directories to
+// both checks (cases named dir_stem), e.g. the paper's original shaders:
+//   SLC_SOUNDNESS_EXTRA_DIRS=../shared/corpus/companion ./build/bin/soundness_tests
+//
 // -deriv=ad (ADSoundness): every example surface shader whose build reads
 // derivatives (descriptor needs_derivs) is compiled with --deriv=ad in point mode
 // (the reference: forward-mode derivatives, exact at the point up to the doubles'
@@ -39,12 +43,15 @@
 
 #include "sampler/Soundness.h"
 
+#include "llvm/ADT/SmallVector.h"
+#include "llvm/ADT/StringRef.h"
 #include "llvm/Support/FileSystem.h"
 #include "llvm/Support/Path.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -186,18 +193,36 @@ struct ExampleCase {
   *OS << C.Name << " --mode=" << C.Mode;
 }
 
-std::vector<ExampleCase> exampleCases() {
-  std::vector<ExampleCase> Cases;
+/// The .sl files of Dir, sorted, as cases named Prefix + stem.
+void addShaderDir(std::vector<ExampleCase> &Cases, const std::string &Dir,
+                  const std::string &Prefix) {
   std::error_code EC;
   std::vector<std::string> Files;
-  for (llvm::sys::fs::directory_iterator I(SLC_SOUNDNESS_EXAMPLES, EC), E; I != E && !EC;
-       I.increment(EC))
+  for (llvm::sys::fs::directory_iterator I(Dir, EC), E; I != E && !EC; I.increment(EC))
     if (llvm::sys::path::extension(I->path()) == ".sl")
       Files.push_back(I->path());
   std::sort(Files.begin(), Files.end());
   for (const std::string &F : Files)
     for (const char *Mode : {"ia", "aa"})
-      Cases.push_back({F, llvm::sys::path::stem(F).str(), Mode});
+      Cases.push_back({F, Prefix + llvm::sys::path::stem(F).str(), Mode});
+}
+
+/// examples/*.sl, and the .sl files of every directory in SLC_SOUNDNESS_EXTRA_DIRS
+/// (':'-separated; e.g. the paper's original shaders, ../shared/corpus/companion),
+/// named after their directory: companion_eroded. The same check, never weaker.
+std::vector<ExampleCase> exampleCases() {
+  std::vector<ExampleCase> Cases;
+  addShaderDir(Cases, SLC_SOUNDNESS_EXAMPLES, "");
+  if (const char *Extra = std::getenv("SLC_SOUNDNESS_EXTRA_DIRS")) {
+    llvm::SmallVector<llvm::StringRef, 4> Dirs;
+    llvm::StringRef(Extra).split(Dirs, ':', -1, false);
+    for (llvm::StringRef D : Dirs) {
+      std::string Stem = llvm::sys::path::filename(D.rtrim('/')).str();
+      std::replace_if(Stem.begin(), Stem.end(), [](char C) { return !std::isalnum(C); },
+                      '_');
+      addShaderDir(Cases, D.str(), Stem + "_");
+    }
+  }
   return Cases;
 }
 
