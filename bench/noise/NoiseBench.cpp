@@ -1,8 +1,18 @@
 // bench_noise: the cost of one 3D noise call in point mode, interval arithmetic and
-// affine arithmetic (slrt_aa4, the paper's one-cell case, the two-cell split-join
-// and the mean-value form). Inputs cycle through a fixed table of random boxes so
-// that the lattice data is not always in the same cache lines; the figures to
-// compare are the ratios to the point call (see docs/noise.md, "Cost").
+// affine arithmetic over boxes of 1/16, 1/4, 1, 2 and 4 lattice cells (the argument:
+// the box width in 1/16 cells), the methods before the subdivided Taylor form beside
+// it. Inputs cycle through a fixed table of random surface-like boxes (x, y, z
+// depending on two symbols e_u, e_v) so that the lattice data is not always in the
+// same cache lines; the figures to compare are the ratios to the point call, measured
+// in one run (docs/noise.md, "Cost").
+//
+//   Point                 slrt_noise3 at the box centres
+//   IA / IASplit          slrt_ia_noise3 (Taylor form) / the split interval evaluation
+//   AA / AASplitBest      slrt_aa4 Taylor form / the split-and-choose method before it
+//   AAPaper               the paper's method (one-cell AA, split and join across)
+//   Mixed / MixedBefore   slrt_am4 (what shaders run by default): the Taylor form with
+//                         its own hull / the split-and-choose form plus the interval
+//                         noise as hull (what slrt_am4_noise3 computed before)
 #include "slrt/noise.h"
 #include "slrt/noise_aa.h"
 
@@ -20,109 +30,73 @@ struct Inputs {
   std::vector<slrt_vec3> Points;
   std::vector<slrt_interval3> Boxes;
   std::vector<slrt_aa4_3> Forms;
+  std::vector<slrt_am4_3> Mixed;
 };
 
-// Boxes of half-width H around random points; Straddle puts the x range across a
-// lattice line (two cells), otherwise the whole box is inside one cell.
-Inputs makeInputs(double H, bool Straddle) {
+// Surface-like boxes of width W lattice cells around random points.
+const Inputs &inputs(int Sixteenths) {
+  static std::vector<Inputs> Cache(65);
+  Inputs &In = Cache[Sixteenths];
+  if (!In.Points.empty())
+    return In;
+  double W = Sixteenths / 16.0, H = W / 2;
   std::mt19937_64 Rng(1);
   std::uniform_real_distribution<double> U(0.0, 1.0);
-  Inputs In;
   for (int I = 0; I < TableSize; ++I) {
-    double C[3];
+    double C[3], A[3][2];
+    slrt_aa4 F[3];
+    slrt_am4 M[3];
     for (int K = 0; K < 3; ++K) {
-      double Cell = std::floor(100 * U(Rng));
-      C[K] = Cell + H + (1 - 2 * H) * U(Rng);
-      if (K == 0 && Straddle)
-        C[K] = Cell + H * (2 * U(Rng) - 1);
+      double Ang = 6.283185307179586 * U(Rng);
+      C[K] = 100 * U(Rng);
+      A[K][0] = 0.8 * H * std::cos(Ang);
+      A[K][1] = 0.8 * H * std::sin(Ang);
+      F[K] = slrt_aa4_add(slrt_aa4_input(C[K], A[K][0], 0), slrt_aa4_input(0, A[K][1], 1));
+      M[K] = slrt_am4_add(slrt_am4_input(C[K], A[K][0], 0), slrt_am4_input(0, A[K][1], 1));
     }
     In.Points.push_back(slrt_v3(C[0], C[1], C[2]));
-    In.Boxes.push_back(slrt_ia3_make(slrt_ia_make(C[0] - H, C[0] + H),
-                                     slrt_ia_make(C[1] - H, C[1] + H),
-                                     slrt_ia_make(C[2] - H, C[2] + H)));
-    // A surface-like input: x, y, z depend on e_u and e_v.
-    slrt_aa4_3 F;
-    F.x = slrt_aa4_add(slrt_aa4_input(C[0], 0.6 * H, 0), slrt_aa4_input(0, 0.4 * H, 1));
-    F.y = slrt_aa4_add(slrt_aa4_input(C[1], 0.3 * H, 0), slrt_aa4_input(0, -0.7 * H, 1));
-    F.z = slrt_aa4_input(C[2], 0.5 * H, 1);
-    In.Forms.push_back(F);
+    In.Forms.push_back(slrt_aa4_3{F[0], F[1], F[2]});
+    In.Mixed.push_back(slrt_am4_3{M[0], M[1], M[2]});
+    In.Boxes.push_back(slrt_ia3_make(slrt_aa4_range(F[0]), slrt_aa4_range(F[1]),
+                                     slrt_aa4_range(F[2])));
   }
   return In;
 }
 
-void BM_PointNoise3(benchmark::State &State) {
-  Inputs In = makeInputs(1e-3, false);
-  int I = 0;
-  for (auto _ : State) {
-    benchmark::DoNotOptimize(slrt_noise3(In.Points[I]));
-    I = (I + 1) & (TableSize - 1);
-  }
-}
-BENCHMARK(BM_PointNoise3);
+#define NOISE_BENCH(Name, Expr)                                                          \
+  void BM_##Name(benchmark::State &State) {                                              \
+    const Inputs &In = inputs((int)State.range(0));                                      \
+    int I = 0;                                                                           \
+    for (auto _ : State) {                                                               \
+      benchmark::DoNotOptimize(Expr);                                                    \
+      I = (I + 1) & (TableSize - 1);                                                     \
+    }                                                                                    \
+  }                                                                                      \
+  BENCHMARK(BM_##Name)->Arg(1)->Arg(4)->Arg(16)->Arg(32)->Arg(64);
 
-void BM_IntervalNoise3OneCell(benchmark::State &State) {
-  Inputs In = makeInputs(1e-3, false);
-  int I = 0;
-  for (auto _ : State) {
-    benchmark::DoNotOptimize(slrt_ia_noise3(In.Boxes[I]));
-    I = (I + 1) & (TableSize - 1);
-  }
-}
-BENCHMARK(BM_IntervalNoise3OneCell);
-
-void BM_IntervalNoise3TwoCells(benchmark::State &State) {
-  Inputs In = makeInputs(1e-3, true);
-  int I = 0;
-  for (auto _ : State) {
-    benchmark::DoNotOptimize(slrt_ia_noise3(In.Boxes[I]));
-    I = (I + 1) & (TableSize - 1);
-  }
-}
-BENCHMARK(BM_IntervalNoise3TwoCells);
-
-void BM_AffineNoise3OneCell(benchmark::State &State) {
-  Inputs In = makeInputs(1e-3, false);
-  int I = 0;
-  for (auto _ : State) {
-    benchmark::DoNotOptimize(slrt_aa4_noise3(In.Forms[I]));
-    I = (I + 1) & (TableSize - 1);
-  }
-}
-BENCHMARK(BM_AffineNoise3OneCell);
-
-void BM_AffineNoise3TwoCellsPaper(benchmark::State &State) {
-  Inputs In = makeInputs(1e-3, true);
-  int I = 0;
-  for (auto _ : State) {
-    slrt_aa4 X[3] = {In.Forms[I].x, In.Forms[I].y, In.Forms[I].z};
-    benchmark::DoNotOptimize(
-        slrt_aa4_noise_signed(3, X, nullptr, 0, SLRT_NOISE_AA_PAPER));
-    I = (I + 1) & (TableSize - 1);
-  }
-}
-BENCHMARK(BM_AffineNoise3TwoCellsPaper);
-
-void BM_AffineNoise3TwoCellsMeanValue(benchmark::State &State) {
-  Inputs In = makeInputs(1e-3, true);
-  int I = 0;
-  for (auto _ : State) {
-    slrt_aa4 X[3] = {In.Forms[I].x, In.Forms[I].y, In.Forms[I].z};
-    benchmark::DoNotOptimize(
-        slrt_aa4_noise_signed(3, X, nullptr, 0, SLRT_NOISE_AA_MEAN_VALUE));
-    I = (I + 1) & (TableSize - 1);
-  }
-}
-BENCHMARK(BM_AffineNoise3TwoCellsMeanValue);
-
-void BM_AffineNoise3TwoCellsDefault(benchmark::State &State) {
-  Inputs In = makeInputs(1e-3, true);
-  int I = 0;
-  for (auto _ : State) {
-    benchmark::DoNotOptimize(slrt_aa4_noise3(In.Forms[I]));
-    I = (I + 1) & (TableSize - 1);
-  }
-}
-BENCHMARK(BM_AffineNoise3TwoCellsDefault);
+NOISE_BENCH(Point, slrt_noise3(In.Points[I]))
+NOISE_BENCH(IA, slrt_ia_noise3(In.Boxes[I]))
+NOISE_BENCH(IASplit, ([&] {
+              slrt_interval X[3] = {In.Boxes[I].x, In.Boxes[I].y, In.Boxes[I].z};
+              return slrt_ia_noise_split_signed(3, X, nullptr, 0);
+            })())
+NOISE_BENCH(AA, slrt_aa4_noise3(In.Forms[I]))
+NOISE_BENCH(AASplitBest, ([&] {
+              slrt_aa4 X[3] = {In.Forms[I].x, In.Forms[I].y, In.Forms[I].z};
+              return slrt_aa4_noise_signed(3, X, nullptr, 0, SLRT_NOISE_AA_SPLIT_BEST);
+            })())
+NOISE_BENCH(AAPaper, ([&] {
+              slrt_aa4 X[3] = {In.Forms[I].x, In.Forms[I].y, In.Forms[I].z};
+              return slrt_aa4_noise_signed(3, X, nullptr, 0, SLRT_NOISE_AA_PAPER);
+            })())
+NOISE_BENCH(Mixed, slrt_am4_noise3(In.Mixed[I]))
+NOISE_BENCH(MixedBefore, ([&] {
+              slrt_aa4 X[3] = {In.Forms[I].x, In.Forms[I].y, In.Forms[I].z};
+              slrt_interval B[3] = {In.Boxes[I].x, In.Boxes[I].y, In.Boxes[I].z};
+              slrt_aa4 F = slrt_aa4_noise_signed(3, X, nullptr, 0, SLRT_NOISE_AA_SPLIT_BEST);
+              return slrt_ia_intersect(slrt_aa4_range(F),
+                                       slrt_ia_noise_split_signed(3, B, nullptr, 0));
+            })())
 
 } // namespace
 

@@ -11,6 +11,7 @@
 #include "slrt/noise_aa.h"
 #include "slrt/noise_split.h"
 
+#include <math.h>
 #include <stddef.h>
 
 #if defined(__clang__)
@@ -173,6 +174,126 @@ static int slrt_noise_gradient_aa(int dims, const slrt_interval X[],
   for (k = 0; k < dims; ++k)
     g[k] = slrt_ia_intersect(g[k], gi[k]);
   return 1;
+}
+
+/* The noise input set of bounded forms (slots 0 .. K-1 and the error r): the two
+ * slots of largest total weight over the axes are the square slrt_noise_area_signed
+ * cuts, the other slots and r the residual box (a sum raised for its rounding by a
+ * relative factor: slrt_up on an exact 0 would make subnormal operands, which cost a
+ * microcode assist per operation on x86). */
+#define SLRT_NOISE_AREA_BOUNDED(T, P, K)                                                  \
+  static void P##area(int dims, const T x[], slrt_noise_area *a) {                         \
+    double w[K];                                                                           \
+    int i, k, i0 = 0, i1 = 1;                                                              \
+    for (i = 0; i < K; ++i) {                                                              \
+      w[i] = 0.0;                                                                          \
+      for (k = 0; k < dims; ++k)                                                           \
+        w[i] += fabs(x[k].x[i]);                                                           \
+    }                                                                                      \
+    if (w[1] > w[0]) {                                                                     \
+      i0 = 1;                                                                              \
+      i1 = 0;                                                                              \
+    }                                                                                      \
+    for (i = 2; i < K; ++i)                                                                \
+      if (w[i] > w[i0]) {                                                                  \
+        i1 = i0;                                                                           \
+        i0 = i;                                                                            \
+      } else if (w[i] > w[i1])                                                             \
+        i1 = i;                                                                            \
+    a->dims = dims;                                                                        \
+    for (k = 0; k < dims; ++k) {                                                           \
+      double rho = x[k].r;                                                                 \
+      for (i = 0; i < K; ++i)                                                              \
+        if (i != i0 && i != i1)                                                            \
+          rho += fabs(x[k].x[i]);                                                          \
+      rho *= 1.0 + 0x1p-49; /* K - 1 roundings of a sum of nonnegative terms */            \
+      a->c[k] = x[k].c;                                                                    \
+      a->a[k][0] = x[k].x[i0];                                                             \
+      a->a[k][1] = x[k].x[i1];                                                             \
+      a->rho[k] = rho;                                                                     \
+    }                                                                                      \
+  }
+/* mid + sum_k b_k (x_k - x_k.c) + [-rad, rad] on bounded forms in one pass: each
+ * slot's sum of dims products rounds by at most 2 dims u of the sum of magnitudes
+ * (2^-49 covers dims <= 4), which goes to r with the scaled errors and rad. */
+#define SLRT_NOISE_LINCOMB_BOUNDED(T, P, K)                                               \
+  static T P##lincomb(int dims, const T x[], const double b[], double mid, double rad) { \
+    T z;                                                                                   \
+    double err = rad;                                                                      \
+    int i, k;                                                                              \
+    z.c = mid;                                                                             \
+    for (i = 0; i < K; ++i) {                                                              \
+      double sum = 0.0, mag = 0.0;                                                         \
+      for (k = 0; k < dims; ++k) {                                                         \
+        sum += b[k] * x[k].x[i];                                                           \
+        mag += fabs(b[k] * x[k].x[i]);                                                     \
+      }                                                                                    \
+      z.x[i] = sum;                                                                        \
+      err += mag * 0x1p-49;                                                                \
+    }                                                                                      \
+    for (k = 0; k < dims; ++k)                                                             \
+      err += fabs(b[k]) * x[k].r;                                                          \
+    z.r = err > 0.0 ? slrt_up(err * (1.0 + 0x1p-48)) : 0.0;                               \
+    return z;                                                                              \
+  }
+SLRT_NOISE_LINCOMB_BOUNDED(slrt_aa2, slrt_aa2_, 2)
+SLRT_NOISE_LINCOMB_BOUNDED(slrt_aa4, slrt_aa4_, 4)
+SLRT_NOISE_LINCOMB_BOUNDED(slrt_aa8, slrt_aa8_, 8)
+
+/* The same with the full type's operations (symbols matched by id). */
+static slrt_aaf slrt_aaf_lincomb(int dims, const slrt_aaf x[], const double b[],
+                                 double mid, double rad) {
+  slrt_aaf z = slrt_aaf_const(mid);
+  int k;
+  for (k = 0; k < dims; ++k)
+    if (b[k] != 0.0)
+      z = slrt_aaf_add(z, slrt_aaf_scale(slrt_aaf_addc(x[k], -x[k].c), b[k]));
+  if (rad != 0.0)
+    z = slrt_aaf_add(z, slrt_aaf_from_interval(slrt_ia_make(-rad, rad)));
+  return z;
+}
+
+SLRT_NOISE_AREA_BOUNDED(slrt_aa2, slrt_aa2_, 2)
+SLRT_NOISE_AREA_BOUNDED(slrt_aa4, slrt_aa4_, 4)
+SLRT_NOISE_AREA_BOUNDED(slrt_aa8, slrt_aa8_, 8)
+
+/* The same for full forms: symbols are matched by id across the axes. */
+static void slrt_aaf_area(int dims, const slrt_aaf x[], slrt_noise_area *a) {
+  unsigned ids[SLRT_NOISE_MAX_DIMS * SLRT_AAF_CAP];
+  double w[SLRT_NOISE_MAX_DIMS * SLRT_AAF_CAP];
+  int n = 0, i, j, k, i0 = -1, i1 = -1;
+  for (k = 0; k < dims; ++k)
+    for (i = 0; i < x[k].n; ++i) {
+      for (j = 0; j < n && ids[j] != x[k].id[i]; ++j)
+        ;
+      if (j == n) {
+        ids[n] = x[k].id[i];
+        w[n++] = 0.0;
+      }
+      w[j] += fabs(x[k].x[i]);
+    }
+  for (j = 0; j < n; ++j)
+    if (i0 < 0 || w[j] > w[i0]) {
+      i1 = i0;
+      i0 = j;
+    } else if (i1 < 0 || w[j] > w[i1])
+      i1 = j;
+  a->dims = dims;
+  for (k = 0; k < dims; ++k) {
+    double rho = x[k].r;
+    a->c[k] = x[k].c;
+    a->a[k][0] = a->a[k][1] = 0.0;
+    for (i = 0; i < x[k].n; ++i) {
+      if (i0 >= 0 && x[k].id[i] == ids[i0])
+        a->a[k][0] = x[k].x[i];
+      else if (i1 >= 0 && x[k].id[i] == ids[i1])
+        a->a[k][1] = x[k].x[i];
+      else
+        rho += fabs(x[k].x[i]);
+    }
+    /* at most SLRT_AAF_CAP roundings of a sum of nonnegative terms */
+    a->rho[k] = rho * (1.0 + 0x1p-46);
+  }
 }
 
 #define SLRT_NAK_T slrt_aa2

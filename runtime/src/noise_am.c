@@ -15,6 +15,13 @@
     return P##3_make(P##from_form(f.x, h.x), P##from_form(f.y, h.y),                     \
                      P##from_form(f.z, h.z));                                            \
   }                                                                                      \
+  /* The form's own range is the hull: the subdivided Taylor form is at least as tight  \
+     as the interval noise over the hull on every box measured (docs/noise.md), and     \
+     this saves the second evaluation. */                                              \
+  static T P##own(B f) { return P##from_form(f, BP##range(f)); }                         \
+  static T3 P##own3(B3 f) {                                                              \
+    return P##3_make(P##own(f.x), P##own(f.y), P##own(f.z));                             \
+  }                                                                                      \
   T P##noise_signed(int dims, const T x[], const double period[], int channel,           \
                     slrt_noise_aa_method method) {                                       \
     B xf[4];                                                                             \
@@ -26,43 +33,29 @@
       xf[i] = x[i].f;                                                                    \
       xh[i] = P##range(x[i]);                                                            \
     }                                                                                    \
+    if (method == SLRT_NOISE_AA_BEST)                                                    \
+      return P##own(BP##noise_signed(dims, xf, period, channel, method));                \
     return P##from_form(BP##noise_signed(dims, xf, period, channel, method),             \
                         slrt_ia_noise_signed(dims, xh, period, channel));                \
   }                                                                                      \
-  T P##noise1(T x) { return P##from_form(BP##noise1(x.f), slrt_ia_noise1(P##range(x))); } \
-  T P##noise2(T x, T y) {                                                                \
-    return P##from_form(BP##noise2(x.f, y.f),                                            \
-                        slrt_ia_noise2(P##range(x), P##range(y)));                       \
-  }                                                                                      \
-  T P##noise3(T3 p) { return P##from_form(BP##noise3(P##f3(p)), slrt_ia_noise3(P##h3(p))); } \
-  T P##noise4(T3 p, T t) {                                                               \
-    return P##from_form(BP##noise4(P##f3(p), t.f),                                       \
-                        slrt_ia_noise4(P##h3(p), P##range(t)));                          \
-  }                                                                                      \
-  T3 P##vnoise1(T x) { return P##join3(BP##vnoise1(x.f), slrt_ia_vnoise1(P##range(x))); } \
-  T3 P##vnoise2(T x, T y) {                                                              \
-    return P##join3(BP##vnoise2(x.f, y.f), slrt_ia_vnoise2(P##range(x), P##range(y)));    \
-  }                                                                                      \
-  T3 P##vnoise3(T3 p) { return P##join3(BP##vnoise3(P##f3(p)), slrt_ia_vnoise3(P##h3(p))); } \
-  T3 P##vnoise4(T3 p, T t) {                                                             \
-    return P##join3(BP##vnoise4(P##f3(p), t.f), slrt_ia_vnoise4(P##h3(p), P##range(t)));  \
-  }                                                                                      \
-  T P##pnoise1(T x, double px) {                                                         \
-    return P##from_form(BP##pnoise1(x.f, px), slrt_ia_pnoise1(P##range(x), px));         \
-  }                                                                                      \
+  T P##noise1(T x) { return P##own(BP##noise1(x.f)); }                                   \
+  T P##noise2(T x, T y) { return P##own(BP##noise2(x.f, y.f)); }                         \
+  T P##noise3(T3 p) { return P##own(BP##noise3(P##f3(p))); }                             \
+  T P##noise4(T3 p, T t) { return P##own(BP##noise4(P##f3(p), t.f)); }                  \
+  T3 P##vnoise1(T x) { return P##own3(BP##vnoise1(x.f)); }                               \
+  T3 P##vnoise2(T x, T y) { return P##own3(BP##vnoise2(x.f, y.f)); }                     \
+  T3 P##vnoise3(T3 p) { return P##own3(BP##vnoise3(P##f3(p))); }                         \
+  T3 P##vnoise4(T3 p, T t) { return P##own3(BP##vnoise4(P##f3(p), t.f)); }               \
+  T P##pnoise1(T x, double px) { return P##own(BP##pnoise1(x.f, px)); }                  \
   T P##pnoise2(T x, T y, double px, double py) {                                         \
-    return P##from_form(BP##pnoise2(x.f, y.f, px, py),                                   \
-                        slrt_ia_pnoise2(P##range(x), P##range(y), px, py));              \
+    return P##own(BP##pnoise2(x.f, y.f, px, py));                                        \
   }                                                                                      \
-  T P##pnoise3(T3 p, slrt_vec3 period) {                                                 \
-    return P##from_form(BP##pnoise3(P##f3(p), period), slrt_ia_pnoise3(P##h3(p), period)); \
-  }                                                                                      \
+  T P##pnoise3(T3 p, slrt_vec3 period) { return P##own(BP##pnoise3(P##f3(p), period)); } \
   T P##pnoise4(T3 p, T t, slrt_vec3 period, double tperiod) {                            \
-    return P##from_form(BP##pnoise4(P##f3(p), t.f, period, tperiod),                     \
-                        slrt_ia_pnoise4(P##h3(p), P##range(t), period, tperiod));        \
+    return P##own(BP##pnoise4(P##f3(p), t.f, period, tperiod));                          \
   }                                                                                      \
   T3 P##vpnoise3(T3 p, slrt_vec3 period) {                                               \
-    return P##join3(BP##vpnoise3(P##f3(p), period), slrt_ia_vpnoise3(P##h3(p), period));  \
+    return P##own3(BP##vpnoise3(P##f3(p), period));                                      \
   }                                                                                      \
   T P##cellnoise1(T x) {                                                                 \
     return P##from_form(BP##cellnoise1(x.f), slrt_ia_cellnoise1(P##range(x)));          \

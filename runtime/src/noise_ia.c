@@ -32,14 +32,7 @@ static slrt_interval unitInterval(void) { return slrt_ia_make(0.0, 1.0); }
  * the mixed noise's hull, was 40 % of eroded's AA time and this a fifth). Noise values
  * are finite; a NaN from anything else gives the entire line. */
 slrt_interval slrt_ia_lerp01(slrt_interval a, slrt_interval b, slrt_interval w) {
-  double dl = b.lo - a.lo, dh = b.hi - a.hi;
-  double pl = (dl >= 0 ? w.lo : w.hi) * dl, ph = (dh >= 0 ? w.hi : w.lo) * dh;
-  slrt_interval r;
-  r.lo = slrt_dn(slrt_dn(a.lo + pl) - fabs(pl) * 0x1p-51);
-  r.hi = slrt_up(slrt_up(a.hi + ph) + fabs(ph) * 0x1p-51);
-  if (!(r.lo <= r.hi))
-    return slrt_ia_entire();
-  return r;
+  return slrt_noise_lerp01(a, b, w);
 }
 
 /* s(t) = 3t^2 - 2t^3 is increasing on [0, 1]. */
@@ -64,7 +57,7 @@ slrt_interval slrt_ia_noise_cell_poly(int dims, const slrt_interval t[],
   for (k = 0, stride = 1; k < dims; ++k, stride <<= 1) {
     slrt_interval w = weightRange(t[k]);
     for (v = 0; v < n; v += 2 * stride)
-      vals[v] = slrt_ia_lerp01(vals[v], vals[v + stride], w);
+      vals[v] = slrt_noise_lerp01(vals[v], vals[v + stride], w);
   }
   return vals[0];
 }
@@ -97,12 +90,12 @@ static void cellGradient(int dims, const slrt_interval t[], const double grad[][
     for (v = 0; v < n; v += 2 * stride) {
       int b = v + stride;
       for (k = 0; k < dims; ++k) {
-        slrt_interval d = slrt_ia_lerp01(der[v][k], der[b][k], w);
+        slrt_interval d = slrt_noise_lerp01(der[v][k], der[b][k], w);
         if (k == j)
           d = slrt_ia_add(d, slrt_noise_ia_mul(dw, slrt_ia_sub(vals[b], vals[v])));
         der[v][k] = d;
       }
-      vals[v] = slrt_ia_lerp01(vals[v], vals[b], w);
+      vals[v] = slrt_noise_lerp01(vals[v], vals[b], w);
     }
   }
   for (k = 0; k < dims; ++k)
@@ -140,8 +133,64 @@ static slrt_interval fullSigned(int dims) {
   return slrt_ia_make(-b, b);
 }
 
+/* The subdivided Taylor enclosure over the box x (slrt_noise_area_signed with the
+ * two widest axes as the square it cuts and the others as the residual box):
+ * E + sum_k b_k (x_k - c_k). Returns 0 when the box is not splittable. */
+static int taylorRange(int dims, const slrt_interval x[], const double period[],
+                       int channel, slrt_interval *out, double *widest,
+                       slrt_interval grad[]) {
+  slrt_noise_area area;
+  slrt_interval E;
+  double b[SLRT_NOISE_MAX_DIMS], rad[SLRT_NOISE_MAX_DIMS];
+  int k, k0 = 0, k1 = -1;
+  area.dims = dims;
+  *widest = 0.0;
+  for (k = 0; k < dims; ++k) {
+    area.c[k] = slrt_ia_mid(x[k]);
+    rad[k] = slrt_ia_rad(x[k]);
+    if (!(rad[k] < 0x1p52))
+      return 0;
+    *widest = rad[k] > *widest ? rad[k] : *widest;
+  }
+  for (k = 1; k < dims; ++k)
+    if (rad[k] > rad[k0]) {
+      k1 = k0;
+      k0 = k;
+    } else if (k1 < 0 || rad[k] > rad[k1])
+      k1 = k;
+  for (k = 0; k < dims; ++k) {
+    area.a[k][0] = k == k0 ? rad[k] : 0.0;
+    area.a[k][1] = k == k1 ? rad[k] : 0.0;
+    area.rho[k] = k == k0 || k == k1 ? 0.0 : rad[k];
+  }
+  if (!slrt_noise_area_signed(&area, period, channel, b, &E, grad))
+    return 0;
+  for (k = 0; k < dims; ++k)
+    if (b[k] != 0.0)
+      E = slrt_ia_add(E, slrt_noise_ia_scale(slrt_ia_make(slrt_dn(x[k].lo - area.c[k]),
+                                                          slrt_up(x[k].hi - area.c[k])),
+                                             b[k]));
+  *out = E;
+  return 1;
+}
+
 slrt_interval slrt_ia_noise_signed(int dims, const slrt_interval x[],
                                    const double period[], int channel) {
+  slrt_interval taylor;
+  double widest;
+  if (taylorRange(dims, x, period, channel, &taylor, &widest, NULL)) {
+    taylor = slrt_ia_intersect(taylor, fullSigned(dims));
+    /* Small boxes: the Taylor form is much tighter than the split interval evaluation
+     * (docs/noise.md); from a quarter cell on, intersect the two. */
+    if (widest < 0.125)
+      return taylor;
+    return slrt_ia_intersect(taylor, slrt_ia_noise_split_signed(dims, x, period, channel));
+  }
+  return slrt_ia_noise_split_signed(dims, x, period, channel);
+}
+
+slrt_interval slrt_ia_noise_split_signed(int dims, const slrt_interval x[],
+                                         const double period[], int channel) {
   double lo[SLRT_NOISE_MAX_DIMS], hi[SLRT_NOISE_MAX_DIMS], cell[SLRT_NOISE_MAX_DIMS];
   double grad[16][4], scalar[16];
   slrt_interval t[SLRT_NOISE_MAX_DIMS], result = {0.0, 0.0};
@@ -341,9 +390,22 @@ slrt_interval slrt_ia_filterstep_box(slrt_interval edge, slrt_interval s, double
 /* The signed gradient over the box scaled by 1 / (2 B_dims) (the map is affine in
    N: 0.5 + N / (2 B) never reaches its clamp since |N| < B); entire when the box
    cannot be split into at most two cells per axis. */
-static int mappedGradient(int dims, const slrt_interval x[], slrt_interval g[]) {
+static int mappedGradient(int dims, const slrt_interval x[], slrt_interval g[],
+                          int taylor) {
   int k;
   slrt_interval twoB = slrt_ia_scale(slrt_ia_point(slrt_noise_bound(dims)), 2.0);
+  slrt_interval value, split[SLRT_NOISE_MAX_DIMS];
+  double widest;
+  /* The Taylor pieces' gradient enclosure; from a quarter cell on, intersected with
+   * the interval forward-mode gradient of the split evaluation. */
+  if (taylor && taylorRange(dims, x, NULL, 0, &value, &widest, g)) {
+    if (widest >= 0.125 && slrt_ia_noise_gradient(dims, x, NULL, 0, split))
+      for (k = 0; k < dims; ++k)
+        g[k] = slrt_ia_intersect(g[k], split[k]);
+    for (k = 0; k < dims; ++k)
+      g[k] = slrt_ia_div(g[k], twoB);
+    return 1;
+  }
   if (!slrt_ia_noise_gradient(dims, x, NULL, 0, g)) {
     for (k = 0; k < dims; ++k)
       g[k] = slrt_ia_entire();
@@ -356,19 +418,26 @@ static int mappedGradient(int dims, const slrt_interval x[], slrt_interval g[]) 
 
 slrt_interval slrt_ia_noise1_grad(slrt_interval x) {
   slrt_interval g[1];
-  mappedGradient(1, &x, g);
+  mappedGradient(1, &x, g, 1);
   return g[0];
 }
 
 slrt_interval3 slrt_ia_noise3_grad(slrt_interval3 p) {
   slrt_interval a[3] = {p.x, p.y, p.z}, g[3];
-  mappedGradient(3, a, g);
+  mappedGradient(3, a, g, 1);
   return slrt_ia3_make(g[0], g[1], g[2]);
 }
 
-double slrt_noise1_grad(double x) { return slrt_ia_mid(slrt_ia_noise1_grad(slrt_ia_point(x))); }
+/* Point mode keeps the forward-mode interval gradient at the point (its midpoint), so
+ * point results do not change with the range methods. */
+double slrt_noise1_grad(double x) {
+  slrt_interval p = slrt_ia_point(x), g[1];
+  mappedGradient(1, &p, g, 0);
+  return slrt_ia_mid(g[0]);
+}
 
 slrt_vec3 slrt_noise3_grad(slrt_vec3 p) {
-  slrt_interval3 g = slrt_ia_noise3_grad(slrt_ia3_point(p.x, p.y, p.z));
-  return slrt_v3(slrt_ia_mid(g.x), slrt_ia_mid(g.y), slrt_ia_mid(g.z));
+  slrt_interval a[3] = {slrt_ia_point(p.x), slrt_ia_point(p.y), slrt_ia_point(p.z)}, g[3];
+  mappedGradient(3, a, g, 0);
+  return slrt_v3(slrt_ia_mid(g[0]), slrt_ia_mid(g[1]), slrt_ia_mid(g[2]));
 }

@@ -8,23 +8,24 @@
  *   T  P##pnoise1(x, px) pnoise2 pnoise3(p, period) pnoise4;  T3 P##vpnoise3
  *   T  P##cellnoise1 .. cellnoise4;  T3 P##vcellnoise3
  * on the lattice data of slrt/noise.h. Range evaluation (docs/noise.md):
- *  - one cell per axis: the cell polynomial evaluated on affine forms (the paper);
- *  - two cells in some axis: split at the lattice lines, evaluate every piece on
- *    affine forms with one private symbol per axis, join the ranges (the paper);
- *    the join is returned as a new independent error term (r for the bounded
- *    types, a fresh symbol for slrt_aaf), independent of the input symbols;
- *  - mean-value form (slc's improvement, DESIGN 6.3): N(c) + sum m_k (x_k - c_k)
- *    + [rho], with [m_k +- rho_k] an enclosure of dN/dx_k over the box (affine per
- *    piece, intersected with IA);
- *    it keeps the dependence on the input symbols across cells;
- *  - more than two cells in an axis, or non-finite/huge bounds: the proven full
- *    range (signed [-B, B], mapped [0, 1]).
- * SLRT_NOISE_AA_BEST (the default of the RSL entry points) uses the paper's form
- * inside one cell, and across cells the mean-value form unless its hull radius is
- * more than SLRT_NOISE_AA_MV_PREFERENCE times that of the split-and-join: the
- * correlation it keeps is worth a slightly wider range (measured in docs/noise.md:
- * divided differences over a lattice line are 18-60x narrower). cellnoise is the IA
- * join (slrt_ia_cellnoise_nd) as an independent term.
+ *  - SLRT_NOISE_AA_BEST (the default of the RSL entry points): the subdivided Taylor
+ *    form of slrt_noise_area_signed (noise_taylor.c): the input is reduced to its
+ *    two heaviest symbols plus a residual box, N = b . (x - c) + E with b a mean
+ *    sub-gradient on the input symbols and E a rigorous remainder; it keeps the
+ *    dependence on the input symbols on boxes of up to two cells per axis, so that
+ *    divided differences of shifted streams stay correlated. E is returned as a new
+ *    independent error term (r for the bounded types, a fresh symbol for slrt_aaf);
+ *  - SLRT_NOISE_AA_PAPER: one cell per axis: the cell polynomial evaluated on affine
+ *    forms; two cells in some axis: split at the lattice lines, evaluate every piece
+ *    with one private symbol per axis, join the ranges as an independent term;
+ *  - SLRT_NOISE_AA_MEAN_VALUE: N(c) + sum m_k (x_k - c_k) + [rho], with [m_k +- rho_k]
+ *    an enclosure of dN/dx_k over the box (affine per piece, intersected with IA);
+ *  - SLRT_NOISE_AA_SPLIT_BEST (the default before the Taylor form): the paper inside
+ *    one cell, across cells the mean-value form unless its hull radius is more than
+ *    SLRT_NOISE_AA_MV_PREFERENCE times that of the split-and-join;
+ *  - every method: more than two cells in an axis, or non-finite/huge bounds: the
+ *    proven full range (signed [-B, B], mapped [0, 1]).
+ * cellnoise is the IA join (slrt_ia_cellnoise_nd) as an independent term.
  */
 #ifndef SLRT_NOISE_AA_H
 #define SLRT_NOISE_AA_H
@@ -36,15 +37,17 @@
 extern "C" {
 #endif
 
-/** The mean-value form is kept across cells while its radius is at most this
- *  factor times the radius of the paper's join. */
+/** SLRT_NOISE_AA_SPLIT_BEST keeps the mean-value form across cells while its radius
+ *  is at most this factor times the radius of the paper's join. */
 #define SLRT_NOISE_AA_MV_PREFERENCE 1.25
 
 /** How the affine noise treats a box (see the file comment). */
 typedef enum slrt_noise_aa_method {
-  SLRT_NOISE_AA_BEST = 0,      /**< paper in one cell; mean-value or join across */
-  SLRT_NOISE_AA_PAPER = 1,     /**< exactly the paper: one-cell AA, else split-join */
-  SLRT_NOISE_AA_MEAN_VALUE = 2 /**< always the mean-value form */
+  SLRT_NOISE_AA_BEST = 0,       /**< the subdivided Taylor form (the default) */
+  SLRT_NOISE_AA_PAPER = 1,      /**< exactly the paper: one-cell AA, else split-join */
+  SLRT_NOISE_AA_MEAN_VALUE = 2, /**< always the mean-value form */
+  SLRT_NOISE_AA_SPLIT_BEST = 3  /**< the default before the Taylor form: paper in one
+                                     cell; mean-value or join across */
 } slrt_noise_aa_method;
 
 /** Linear enclosure (slrt_lin contract of slrt/affine_approx.h, centre x0) of the

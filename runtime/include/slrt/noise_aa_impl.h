@@ -92,6 +92,23 @@ static int SLRT_NAK(meanValueAA)(int dims, const SLRT_NAK_T x[], const slrt_inte
   return 1;
 }
 
+/* The subdivided Taylor form (slrt_noise_area_signed) over the forms x: with the two
+ * symbols of largest weight as the square that is cut and the rest as a residual box
+ * (SLRT_NAK(area), noise_aa.c), b . (x - c) + E. The linear part is affine in the
+ * input forms, so the result keeps their symbols on every box of up to two cells per
+ * axis; E is second order in the box. Returns 0 when the box is not splittable. */
+static int SLRT_NAK(taylorAA)(int dims, const SLRT_NAK_T x[], const double period[],
+                              int channel, SLRT_NAK_T *out) {
+  slrt_noise_area area;
+  slrt_interval E;
+  double b[SLRT_NOISE_MAX_DIMS];
+  SLRT_NAK(area)(dims, x, &area);
+  if (!slrt_noise_area_signed(&area, period, channel, b, &E, NULL))
+    return 0;
+  *out = SLRT_NAK(lincomb)(dims, x, b, slrt_ia_mid(E), slrt_ia_rad(E));
+  return 1;
+}
+
 /* The paper's join for a box over several cells, as a new independent term. */
 static SLRT_NAK_T SLRT_NAK(joinAA)(int dims, const slrt_interval X[],
                                    const double period[], int channel) {
@@ -113,6 +130,12 @@ SLRT_NAK_T SLRT_NAK(noise_signed)(int dims, const SLRT_NAK_T x[], const double p
   }
   if (!slrt_noise_split_box(dims, lo, hi, &split))
     return SLRT_NAK(fullSignedAA)(dims);
+  if (method == SLRT_NOISE_AA_BEST) {
+    if (SLRT_NAK(taylorAA)(dims, x, period, channel, &mv) &&
+        SLRT_NAK(radius)(mv) < slrt_noise_bound(dims))
+      return mv;
+    return SLRT_NAK(fullSignedAA)(dims);
+  }
   if (method == SLRT_NOISE_AA_MEAN_VALUE &&
       SLRT_NAK(meanValueAA)(dims, x, X, period, channel, &mv))
     return mv;
@@ -125,7 +148,7 @@ SLRT_NAK_T SLRT_NAK(noise_signed)(int dims, const SLRT_NAK_T x[], const double p
     best = SLRT_NAK(cellPolyAA)(dims, t, (const double(*)[4])grad, scalar);
   } else {
     best = SLRT_NAK(joinAA)(dims, X, period, channel);
-    if (method == SLRT_NOISE_AA_BEST &&
+    if (method == SLRT_NOISE_AA_SPLIT_BEST &&
         SLRT_NAK(meanValueAA)(dims, x, X, period, channel, &mv) &&
         SLRT_NAK(radius)(mv) <= SLRT_NOISE_AA_MV_PREFERENCE * SLRT_NAK(radius)(best))
       best = mv;

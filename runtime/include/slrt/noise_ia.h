@@ -23,9 +23,17 @@ extern "C" {
 #define SLRT_CELLNOISE_MAX_CELLS 64
 
 /** Enclosure of the signed noise N over the box x[0..dims-1] (period as in
- *  slrt_noise_signed: NULL or 0 entries for non-periodic axes). */
+ *  slrt_noise_signed: NULL or 0 entries for non-periodic axes): the subdivided Taylor
+ *  form (slrt_noise_area_signed), intersected with slrt_ia_noise_split_signed on
+ *  boxes of a quarter cell and more. */
 slrt_interval slrt_ia_noise_signed(int dims, const slrt_interval x[],
                                    const double period[], int channel);
+/** The split interval evaluation alone: the box cut at the lattice lines, the cell
+ *  polynomial in interval arithmetic on every piece, joined (the method before the
+ *  Taylor form; slrt_ia_noise_signed intersects it with the Taylor form on boxes of a
+ *  quarter cell and more). Exposed for tests and benchmarks. */
+slrt_interval slrt_ia_noise_split_signed(int dims, const slrt_interval x[],
+                                         const double period[], int channel);
 /** Enclosure of the mapped noise 0.5 + N / (2 B_dims), intersected with [0, 1]. */
 slrt_interval slrt_ia_noise_map(int dims, slrt_interval signedNoise);
 /** Enclosure of { (1 - s) a + s b : a in A, b in B, s in W } for W subset of [0, 1]
@@ -40,6 +48,38 @@ slrt_interval slrt_ia_noise_cell_poly(int dims, const slrt_interval t[],
  *  is not splittable. Used by the affine mean-value form; exposed for tests. */
 int slrt_ia_noise_gradient(int dims, const slrt_interval x[], const double period[],
                            int channel, slrt_interval g[]);
+
+/** A priori bounds of the rounding errors of the double evaluation of N and grad N
+ *  at a point of a cell (docs/noise.md, "Taylor form": below 2^-45 and 2^-40 for
+ *  dims <= 4; these leave a margin of 32x and 64x). */
+#define SLRT_NOISE_TAYLOR_VALUE_ERR 0x1p-40
+#define SLRT_NOISE_TAYLOR_GRAD_ERR 0x1p-34
+
+/** Sub-squares per side at most, and the remainder share of the linear width below
+ *  which slrt_noise_area_signed stops cutting (docs/noise.md, "Taylor form"). */
+#define SLRT_NOISE_AREA_MAX_SPLIT 6
+#define SLRT_NOISE_AREA_TOLERANCE 0.05
+
+/** A set of noise inputs: x_k = c_k + a_k0 e_0 + a_k1 e_1 + d_k for e in [-1, 1]^2 and
+ *  |d_k| <= rho_k (an affine form's two largest symbols and the rest as a box). */
+typedef struct slrt_noise_area {
+  int dims;
+  double c[SLRT_NOISE_MAX_DIMS];
+  double a[SLRT_NOISE_MAX_DIMS][2];
+  double rho[SLRT_NOISE_MAX_DIMS];
+} slrt_noise_area;
+
+/** The subdivided Taylor enclosure of the signed noise over the set *in: a slope b[]
+ *  and an interval E with N(x) - b . (x - c) in E for every x of the set. The square
+ *  of (e_0, e_1) is cut into m x m sub-squares (m chosen by the remainder); on each,
+ *  N is its value and gradient at the sub-centre plus a second-order remainder from a
+ *  bound of the noise's second derivatives over the set's bounding box. b is the mean
+ *  of the sub-centres' gradients (the centre's for m = 1). Returns 0 when the bounding
+ *  box is not splittable (the caller returns the full range). With grad_out non-NULL,
+ *  it also receives an enclosure of grad N over the set (the pieces' gradients widened
+ *  by the second-derivative bound times the piece radii). */
+int slrt_noise_area_signed(const slrt_noise_area *in, const double period[], int channel,
+                           double b[], slrt_interval *E, slrt_interval grad_out[]);
 
 slrt_interval slrt_ia_noise1(slrt_interval x);
 /** Enclosures of noise1's derivative and noise3's gradient over a box (the mapped

@@ -96,6 +96,20 @@ static inline slrt_interval slrt_noise_ia_scale(slrt_interval a, double k) {
   return slrt_ia_scale(slrt_noise_ia_flush(a), k);
 }
 
+/** The body of slrt_ia_lerp01 (noise_ia.c, where its error bound is derived), inline
+ *  for the noise code's inner loops. */
+static inline slrt_interval slrt_noise_lerp01(slrt_interval a, slrt_interval b,
+                                              slrt_interval w) {
+  double dl = b.lo - a.lo, dh = b.hi - a.hi;
+  double pl = (dl >= 0 ? w.lo : w.hi) * dl, ph = (dh >= 0 ? w.hi : w.lo) * dh;
+  slrt_interval r;
+  r.lo = slrt_dn(slrt_dn(a.lo + pl) - fabs(pl) * 0x1p-51);
+  r.hi = slrt_up(slrt_up(a.hi + ph) + fabs(ph) * 0x1p-51);
+  if (!(r.lo <= r.hi))
+    return slrt_ia_entire();
+  return r;
+}
+
 #ifdef __cplusplus
 }
 #endif

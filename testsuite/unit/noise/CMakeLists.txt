@@ -5,4 +5,5 @@ slc_add_unittest(slrt_point_tests
   LIBS slrt)
 slc_add_unittest(slrt_noise_tests
   SOURCES NoisePointTest.cpp NoiseRangeTest.cpp NoiseEntryPointTest.cpp NoiseGradientTest.cpp
-  LIBS slrt)
+          NoiseAreaTest.cpp
+  LIBS slrt PkgConfig::MPFR)

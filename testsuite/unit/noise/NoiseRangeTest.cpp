@@ -240,9 +240,14 @@ TEST(NoiseRange, TightnessInsideOneCell) {
     }
     double MIA = median(FIA), MAA = median(FAA);
     std::printf("one cell, box width %g: median factor IA %.3f, AA %.3f\n", W, MIA, MAA);
-    if (W <= 1e-3)
+    if (W <= 1e-3) {
       EXPECT_LT(MAA, 1.2) << "AA should be nearly exact on small boxes";
-    EXPECT_LE(MAA, MIA);
+      EXPECT_LT(MIA, 1.2) << "IA uses the same Taylor form: nearly exact on small boxes";
+    }
+    // On an axis-aligned box both see the same set (IA cuts its two widest axes, AA
+    // its two heaviest symbols, the same ones here): equal up to rounding.
+    EXPECT_LE(MAA, MIA * (1 + 1e-9));
+    EXPECT_LT(MIA, W <= 1e-2 ? 1.1 : 1.6) << "the interval noise of a box in one cell";
   }
 }
 
