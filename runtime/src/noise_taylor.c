@@ -3,14 +3,16 @@
  * For a box X of at most two lattice cells per axis and an expansion point p in X,
  * every x in X satisfies
  *
- *   N(x) = N(p) + grad N(p) . (x - p) + R,   |R| <= 1/2 sum_jk M_jk r_j r_k,
+ *   N(x) = N(p) + grad N(p) . (x - p) + R,   R in 1/2 (x - p)^T [H] (x - p),
  *
- * with r_k >= |x_k - p_k| and M_jk >= |d^2 N / dx_j dx_k| on every piece of X (N is
- * C^1 and piecewise polynomial, so the integral form of Taylor's remainder holds along
- * the segment from p to x; docs/noise.md, "Taylor form"). N(p) and grad N(p) are
+ * with [H] a range of the Hessian d^2 N / dx_j dx_k over every piece of X (N is C^1
+ * and piecewise polynomial, so the integral form of Taylor's remainder holds along
+ * the segment from p to x; docs/noise.md, "Taylor form"); the quadratic form is
+ * projected on the plane of the input's two symbols (remainderRange). N(p) and
+ * grad N(p) are
  * evaluated in double; their rounding errors are bounded a priori
  * (SLRT_NOISE_TAYLOR_VALUE_ERR, SLRT_NOISE_TAYLOR_GRAD_ERR) and added to the
- * remainder. M comes from the vertex data of each covered cell and the box's
+ * remainder. [H] comes from the vertex data of each covered cell and the box's
  * local-coordinate range there (pieceHessian). The interval and affine noises build
  * their results from it: the affine one keeps the input symbols through the linear
  * part on boxes of any size up to two cells per axis.
@@ -99,9 +101,31 @@ SLRT_NOISE_INLINE nt_range ntLerp(nt_range a, nt_range b, nt_range w) {
   return r;
 }
 
-SLRT_NOISE_INLINE double ntMag(nt_range x) {
-  double a = fabs(x.lo), b = fabs(x.hi);
-  return a > b ? a : b;
+SLRT_NOISE_INLINE nt_range ntAdd(nt_range a, nt_range b) {
+  nt_range r;
+  r.lo = a.lo + b.lo;
+  r.hi = a.hi + b.hi;
+  return r;
+}
+
+SLRT_NOISE_INLINE nt_range ntMul(nt_range a, nt_range b) {
+  double p0 = a.lo * b.lo, p1 = a.lo * b.hi, p2 = a.hi * b.lo, p3 = a.hi * b.hi;
+  nt_range r;
+  r.lo = p0 < p1 ? p0 : p1;
+  r.lo = p2 < r.lo ? p2 : r.lo;
+  r.lo = p3 < r.lo ? p3 : r.lo;
+  r.hi = p0 > p1 ? p0 : p1;
+  r.hi = p2 > r.hi ? p2 : r.hi;
+  r.hi = p3 > r.hi ? p3 : r.hi;
+  return r;
+}
+
+/* The product of a nonnegative range p (0 <= p.lo <= p.hi) with x. */
+SLRT_NOISE_INLINE nt_range ntMulPos(nt_range p, nt_range x) {
+  nt_range r;
+  r.lo = x.lo >= 0 ? p.lo * x.lo : p.hi * x.lo;
+  r.hi = x.hi >= 0 ? p.hi * x.hi : p.lo * x.hi;
+  return r;
 }
 
 /* Interpolation of vals[] (ranges at the vertices whose bits in `mask` are 0) along
@@ -120,33 +144,37 @@ SLRT_NOISE_INLINE nt_range ntInterpolate(int dims, nt_range vals[], int mask,
   return vals[0];
 }
 
-/* Upper bounds M[j][k] of |d^2 N / dt_j dt_k| over the local box [tlo, thi] of one
- * cell (docs/noise.md, "Taylor form"): with the edge differences D_j f = f_{v+e_j} -
- * f_v, D_j g and the face differences D_j D_k f of the vertex functions,
+/* Ranges H[j][k] of d^2 N / dt_j dt_k over the local box [tlo, thi] of one cell
+ * (docs/noise.md, "Taylor form"): with the edge differences D_j f = f_{v+e_j} - f_v,
+ * D_j g and the face differences D_j D_k f of the vertex functions,
  *   H_jj = s''(t_j) I_j[D_j f] + 2 s'(t_j) I_j[D_j g_j],
  *   H_jk = s'(t_j) s'(t_k) I_jk[D_j D_k f] + s'(t_j) I_j[D_j g_k] + s'(t_k) I_k[D_k g_j],
  * where I_j (I_jk) is the interpolation over the axes other than j (j, k) with the
  * weights s(t_i): a convex combination, bounded here by interpolating the ranges of
- * the differences over the box with the ranges of the weights. For a small box this
- * is close to |H| at its centre. Magnitudes: the bounds of s', |s''| over the box. */
+ * the differences over the box with the ranges of the weights, and the products
+ * evaluated on the ranges of s'(t_j) and s''(t_j) over the box. For a small box this
+ * is close to H at its centre. */
 SLRT_NOISE_INLINE void pieceHessian(int dims, const double tlo[], const double thi[],
                                     const double grad[][4], const double scalar[],
-                                    double M[4][4]) {
-  double c[16], m[4], h[4], s1[4], s2[4], eg[4][4];
-  nt_range S[4], vals[16];
+                                    nt_range H[4][4]) {
+  double c[16], m[4], h[4];
+  nt_range S[4], S1[4], S2[4], eg[4][4], vals[16];
   int n = 1 << dims, v, j, k, l;
   for (k = 0; k < dims; ++k) {
-    double lo = tlo[k], hi = thi[k], a, b, t;
+    double lo = tlo[k], hi = thi[k], t, a, b;
     m[k] = 0.5 * (lo + hi);
     h[k] = 0.5 * (hi - lo);
     S[k].lo = lo * lo * (3.0 - 2.0 * lo); /* s is increasing */
     S[k].hi = hi * hi * (3.0 - 2.0 * hi);
-    /* max of s'(t) = 6t(1 - t) (concave, 3/2 at t = 1/2) and of |s''(t)| = |6 - 12t| */
+    /* s'(t) = 6t(1 - t): concave, 3/2 at t = 1/2, its minimum at an end;
+     * s''(t) = 6 - 12t: decreasing */
     t = hi < 0.5 ? hi : (lo > 0.5 ? lo : 0.5);
-    s1[k] = 6.0 * t * (1.0 - t);
-    a = fabs(6.0 - 12.0 * lo);
-    b = fabs(6.0 - 12.0 * hi);
-    s2[k] = a > b ? a : b;
+    a = 6.0 * lo * (1.0 - lo);
+    b = 6.0 * hi * (1.0 - hi);
+    S1[k].lo = a < b ? a : b;
+    S1[k].hi = 6.0 * t * (1.0 - t);
+    S2[k].lo = 6.0 - 12.0 * hi;
+    S2[k].hi = 6.0 - 12.0 * lo;
   }
   for (v = 0; v < n; ++v) {
     double cv = scalar[v];
@@ -169,9 +197,9 @@ SLRT_NOISE_INLINE void pieceHessian(int dims, const double tlo[], const double t
       for (v = 0; v < n; ++v)
         if (!(v & ej))
           vals[v] = ntPoint(grad[v | ej][k] - grad[v][k]);
-      eg[j][k] = ntMag(ntInterpolate(dims, vals, ej, S));
+      eg[j][k] = ntInterpolate(dims, vals, ej, S);
     }
-    M[j][j] = s2[j] * ntMag(If) + 2.0 * s1[j] * eg[j][j];
+    H[j][j] = ntAdd(ntMul(S2[j], If), ntMulPos(ntAdd(S1[j], S1[j]), eg[j][j]));
   }
   for (j = 0; j < dims; ++j)
     for (k = j + 1; k < dims; ++k) {
@@ -183,14 +211,18 @@ SLRT_NOISE_INLINE void pieceHessian(int dims, const double tlo[], const double t
             d2g[l] = grad[v | ej | ek][l] - grad[v | ej][l] - grad[v | ek][l] + grad[v][l];
           vals[v] = ntLinear(dims, c[v | ej | ek] - c[v | ej] - c[v | ek] + c[v], d2g, m, h);
         }
-      M[j][k] = M[k][j] = s1[j] * s1[k] * ntMag(ntInterpolate(dims, vals, ej | ek, S)) +
-                          s1[j] * eg[j][k] + s1[k] * eg[k][j];
+      nt_range s11;
+      s11.lo = S1[j].lo * S1[k].lo;
+      s11.hi = S1[j].hi * S1[k].hi;
+      H[j][k] = ntAdd(ntMulPos(s11, ntInterpolate(dims, vals, ej | ek, S)),
+                      ntAdd(ntMulPos(S1[j], eg[j][k]), ntMulPos(S1[k], eg[k][j])));
+      H[k][j] = H[j][k];
     }
 }
 
 static void pieceHessianDims(int dims, const double tlo[], const double thi[],
                              const double grad[][4], const double scalar[],
-                             double M[4][4]) {
+                             nt_range M[4][4]) {
   switch (dims) { /* a constant dims per case lets the compiler unroll */
   case 1:
     pieceHessian(1, tlo, thi, grad, scalar, M);
@@ -225,20 +257,21 @@ static void centreDims(int dims, const double t[], const double grad[][4],
   }
 }
 
-/* The largest M over the pieces of the box [blo, bhi] (at most two cells per axis),
- * raised for the rounding of pieceHessian. Returns 0 when the box is not splittable;
- * otherwise cell[], grad, scalar hold the data of the last piece's cell. */
+/* The hull of the pieces' second-derivative ranges over the box [blo, bhi] (at most
+ * two cells per axis), widened for the rounding of pieceHessian, as midpoints Hm and
+ * radii Hr (Hm - Hr <= d^2 N / dx_j dx_k <= Hm + Hr on the box, Hr rounded up) and
+ * magnitudes M = |Hm| + Hr. Returns 0 when the box is not splittable; otherwise
+ * cell[], grad, scalar hold the data of the last piece's cell. */
 static int boxHessian(int dims, const double blo[], const double bhi[],
-                      const double period[], int channel, double M[4][4], double cell[],
-                      double grad[][4], double scalar[]) {
-  double tlo[SLRT_NOISE_MAX_DIMS], thi[SLRT_NOISE_MAX_DIMS], P[4][4];
+                      const double period[], int channel, double M[4][4],
+                      double Hm[4][4], double Hr[4][4], double cell[], double grad[][4],
+                      double scalar[]) {
+  double tlo[SLRT_NOISE_MAX_DIMS], thi[SLRT_NOISE_MAX_DIMS];
+  nt_range P[4][4], H[4][4];
   slrt_noise_split split;
   int j, k, piece;
   if (!slrt_noise_split_box(dims, blo, bhi, &split))
     return 0;
-  for (j = 0; j < dims; ++j)
-    for (k = 0; k < dims; ++k)
-      M[j][k] = 0.0;
   for (piece = 0; piece < split.pieces; ++piece) {
     for (k = 0; k < dims; ++k) {
       cell[k] = slrt_noise_piece_cell(&split, piece, k);
@@ -248,25 +281,71 @@ static int boxHessian(int dims, const double blo[], const double bhi[],
     pieceHessianDims(dims, tlo, thi, (const double(*)[4])grad, scalar, P);
     for (j = 0; j < dims; ++j)
       for (k = 0; k < dims; ++k)
-        M[j][k] = P[j][k] > M[j][k] ? P[j][k] : M[j][k];
+        if (piece == 0)
+          H[j][k] = P[j][k];
+        else {
+          H[j][k].lo = P[j][k].lo < H[j][k].lo ? P[j][k].lo : H[j][k].lo;
+          H[j][k].hi = P[j][k].hi > H[j][k].hi ? P[j][k].hi : H[j][k].hi;
+        }
   }
   for (j = 0; j < dims; ++j)
-    for (k = 0; k < dims; ++k)
-      M[j][k] = M[j][k] * (1.0 + 0x1p-44) + 0x1p-40;
+    for (k = 0; k < dims; ++k) {
+      double lo = H[j][k].lo - (fabs(H[j][k].lo) * 0x1p-44 + 0x1p-40);
+      double hi = H[j][k].hi + (fabs(H[j][k].hi) * 0x1p-44 + 0x1p-40);
+      double mid = 0.5 * (lo + hi);
+      double rad = mid - lo > hi - mid ? mid - lo : hi - mid;
+      Hm[j][k] = mid;
+      Hr[j][k] = slrt_up(rad);
+      M[j][k] = slrt_up(fabs(mid) + Hr[j][k]);
+    }
   return 1;
 }
 
-/* 1/2 sum_jk M_jk r_j r_k, rounded up (a sum of nonnegative products). */
-static double quadBound(int dims, double M[4][4], const double r[]) {
-  double sum = 0.0;
-  int j, k;
-  for (j = 0; j < dims; ++j) {
-    double row = 0.0;
-    for (k = 0; k < dims; ++k)
-      row += M[j][k] * r[k];
-    sum += row * r[j];
+/* An enclosure [*lo, *hi] of 1/2 (x - q)^T H(xi) (x - q) over x - q = a_0 d_0 + a_1 d_1
+ * + res, |d_0| <= s0, |d_1| <= s1, |res_k| <= rho_k, and H(xi) in the box ranges
+ * Hm +- Hr: the Taylor remainder of a piece (docs/noise.md, "Taylor form"). The
+ * midpoint part is projected on the plane of the two symbols, G = A^T Hm A, and its
+ * quadratic form's exact range over the rectangle taken (the hull of 0, the corners
+ * and the edges' critical points); the rest is bounded in magnitude: the residual's
+ * terms by |Hm| and the radius part by Hr times the componentwise radii rq. */
+static void remainderRange(int dims, double Hm[4][4], double Hr[4][4],
+                           const double a[][2], double s0, double s1, const double rho[],
+                           double *lo, double *hi) {
+  double G00 = 0.0, G01 = 0.0, G11 = 0.0, gmag = 0.0, rad = 0.0, rq[SLRT_NOISE_MAX_DIMS];
+  double q[4], qlo = 0.0, qhi = 0.0, qmag;
+  int j, k, i, n = 0;
+  for (k = 0; k < dims; ++k)
+    rq[k] = fabs(a[k][0]) * s0 + fabs(a[k][1]) * s1 + rho[k];
+  for (j = 0; j < dims; ++j)
+    for (k = 0; k < dims; ++k) {
+      double h = Hm[j][k], ah = fabs(h);
+      G00 += a[j][0] * h * a[k][0];
+      G01 += a[j][0] * h * a[k][1];
+      G11 += a[j][1] * h * a[k][1];
+      gmag += ah * (fabs(a[j][0]) + fabs(a[j][1])) * (fabs(a[k][0]) + fabs(a[k][1]));
+      /* residual terms: 2 res^T Hm (A d) + res^T Hm res, and the radius part */
+      rad += ah * rho[j] * (2.0 * (fabs(a[k][0]) * s0 + fabs(a[k][1]) * s1) + rho[k]) +
+             Hr[j][k] * rq[j] * rq[k];
+    }
+  /* q(d) = G00 d0^2 + 2 G01 d0 d1 + G11 d1^2 is even: the corners (s0, +-s1), and on
+   * the edges d0 = s0 and d1 = s1 the critical points when inside */
+  q[n++] = G00 * s0 * s0 + 2.0 * G01 * s0 * s1 + G11 * s1 * s1;
+  q[n++] = G00 * s0 * s0 - 2.0 * G01 * s0 * s1 + G11 * s1 * s1;
+  if (G11 != 0.0 && fabs(G01 * s0) <= fabs(G11) * s1)
+    q[n++] = G00 * s0 * s0 - G01 * G01 * s0 * s0 / G11;
+  if (G00 != 0.0 && fabs(G01 * s1) <= fabs(G00) * s0)
+    q[n++] = G11 * s1 * s1 - G01 * G01 * s1 * s1 / G00;
+  for (i = 0; i < n; ++i) {
+    qlo = q[i] < qlo ? q[i] : qlo;
+    qhi = q[i] > qhi ? q[i] : qhi;
   }
-  return 0.5 * sum * (1.0 + 0x1p-48);
+  /* rounding: G and the candidates are sums of a few products bounded by gmag s^2
+   * (and by it squared over |G| for the critical points, which the test keeps below
+   * gmag s^2 as well); 2^-44 of that is many times their error */
+  qmag = gmag * (s0 > s1 ? s0 : s1) * (s0 > s1 ? s0 : s1);
+  rad = rad * (1.0 + 0x1p-48) + qmag * 0x1p-44 + 0x1p-1000;
+  *lo = slrt_dn(0.5 * slrt_dn(qlo - rad));
+  *hi = slrt_up(0.5 * slrt_up(qhi + rad));
 }
 
 /* Value and gradient of N at the point q (double), from the data of q's cell (cached
@@ -298,7 +377,7 @@ int slrt_noise_area_signed(const slrt_noise_area *in, const double period[], int
   double qv[SLRT_NOISE_AREA_MAX_SPLIT * SLRT_NOISE_AREA_MAX_SPLIT];
   double qx[SLRT_NOISE_AREA_MAX_SPLIT * SLRT_NOISE_AREA_MAX_SPLIT][SLRT_NOISE_MAX_DIMS];
   double qg[SLRT_NOISE_AREA_MAX_SPLIT * SLRT_NOISE_AREA_MAX_SPLIT][SLRT_NOISE_MAX_DIMS];
-  double lin, elo, ehi;
+  double lin, elo, ehi, Hm[4][4], Hr[4][4], rhoR[SLRT_NOISE_MAX_DIMS], Rlo, Rhi;
   /* The bounding box of the set, widened by rnd_k, a bound of the distance between a
    * sub-centre's exact position c + a_0 e_0 + a_1 e_1 and the point the noise is
    * evaluated at: the double q (three roundings, below 2^-51 (|c| + |a_0| + |a_1|)),
@@ -311,13 +390,15 @@ int slrt_noise_area_signed(const slrt_noise_area *in, const double period[], int
     blo[k] = slrt_dn(slrt_dn(in->c[k] - r[k]) - rnd[k]);
     bhi[k] = slrt_up(slrt_up(in->c[k] + r[k]) + rnd[k]);
   }
-  if (!boxHessian(dims, blo, bhi, period, channel, M, cell, grad, scalar))
+  if (!boxHessian(dims, blo, bhi, period, channel, M, Hm, Hr, cell, grad, scalar))
     return 0;
+  for (k = 0; k < dims; ++k)
+    rhoR[k] = slrt_up(in->rho[k] + rnd[k]);
   haveCell = 1;
   /* How finely to cut the square of (e_0, e_1): into m x m sub-squares (m x 1 when a
    * symbol is absent; cuts in proportion to the symbols' weights measured looser on
    * the shaders, though fewer). The remainder on a piece is
-   * about the quadratic bound of its radii; cut until it is below
+   * the radius of remainderRange's range; cut until it is below
    * SLRT_NOISE_AREA_TOLERANCE of the linear part's radius, or until cutting further
    * gains less than a third (the residual box does not shrink), or at
    * SLRT_NOISE_AREA_MAX_SPLIT along the heavier symbol. */
@@ -334,12 +415,12 @@ int slrt_noise_area_signed(const slrt_noise_area *in, const double period[], int
     }
     lin = fabs(l0) + fabs(l1) + lr;
     for (m = 1;; ++m) {
-      double rq[SLRT_NOISE_MAX_DIMS], Rm;
+      double Rm;
       m0 = w0 > 0.0 ? m : 1;
       m1 = w1 > 0.0 ? m : 1;
-      for (k = 0; k < dims; ++k)
-        rq[k] = fabs(in->a[k][0]) / m0 + fabs(in->a[k][1]) / m1 + in->rho[k];
-      Rm = quadBound(dims, M, rq);
+      remainderRange(dims, Hm, Hr, (const double(*)[2])in->a, 1.0 / m0, 1.0 / m1, in->rho,
+                     &Rlo, &Rhi);
+      Rm = 0.5 * (Rhi - Rlo);
       if (m >= SLRT_NOISE_AREA_MAX_SPLIT || Rm <= SLRT_NOISE_AREA_TOLERANCE * lin ||
           Rm > 0.67 * prev)
         break;
@@ -387,7 +468,10 @@ int slrt_noise_area_signed(const slrt_noise_area *in, const double period[], int
       sumB += fabs(b[k]);
       sumD += a0 + a1 + in->rho[k] + rnd[k];
     }
-    fixed += quadBound(dims, M, rq) + SLRT_NOISE_TAYLOR_VALUE_ERR;
+    fixed += SLRT_NOISE_TAYLOR_VALUE_ERR;
+    /* the remainder's range, the same on every piece */
+    remainderRange(dims, Hm, Hr, (const double(*)[2])in->a, (1.0 + 0x1p-48) / m0,
+                   (1.0 + 0x1p-48) / m1, rhoR, &Rlo, &Rhi);
     elo = 1.0 / 0.0;
     ehi = -1.0 / 0.0;
     for (i = 0; i < m0 * m1; ++i) {
@@ -404,8 +488,8 @@ int slrt_noise_area_signed(const slrt_noise_area *in, const double period[], int
       /* |qv| + sum |b_k dq_k| + sum |dg_k| (a + rho + rnd)_k, bounded from above */
       size = fabs(qv[i]) + (sumB + dgMax) * sumD + spread;
       rad = slrt_up((fixed + spread + size * 0x1p-48) * (1.0 + 0x1p-48));
-      elo = slrt_min(elo, slrt_dn(mid - rad));
-      ehi = slrt_max(ehi, slrt_up(mid + rad));
+      elo = slrt_min(elo, slrt_dn(slrt_dn(mid - rad) + Rlo));
+      ehi = slrt_max(ehi, slrt_up(slrt_up(mid + rad) + Rhi));
     }
     /* grad N over piece q: g_q' +- (sum_j M_kj rq_j + the gradient's rounding) (the
      * mean value theorem for each partial derivative, which is Lipschitz with the

@@ -222,7 +222,7 @@ TEST(NoiseArea, ShiftedStreamDifferenceStaysTight) {
     std::printf("divided difference over boxes of %.4f cells: true width %.4f, "
                 "factor %.2f (split-and-choose method before: %.2f)\n",
                 W, TrueW, New, Old);
-    EXPECT_LT(New, 3.0) << "the shifted streams must stay correlated";
+    EXPECT_LT(New, 2.25) << "the shifted streams must stay correlated";
     EXPECT_LT(New * 2, Old) << "well below the split-and-choose method";
   }
 }

@@ -247,7 +247,7 @@ TEST(NoiseRange, TightnessInsideOneCell) {
     // On an axis-aligned box both see the same set (IA cuts its two widest axes, AA
     // its two heaviest symbols, the same ones here): equal up to rounding.
     EXPECT_LE(MAA, MIA * (1 + 1e-9));
-    EXPECT_LT(MIA, W <= 1e-2 ? 1.1 : 1.6) << "the interval noise of a box in one cell";
+    EXPECT_LT(MIA, W <= 1e-2 ? 1.05 : 1.35) << "the interval noise of a box in one cell";
   }
 }
 
