@@ -184,22 +184,13 @@ static int slrt_noise_gradient_aa(int dims, const slrt_interval X[],
 #define SLRT_NOISE_AREA_BOUNDED(T, P, K)                                                  \
   static void P##area(int dims, const T x[], slrt_noise_area *a) {                         \
     double w[K];                                                                           \
-    int i, k, i0 = 0, i1 = 1;                                                              \
+    int i, k, i0, i1;                                                                      \
     for (i = 0; i < K; ++i) {                                                              \
       w[i] = 0.0;                                                                          \
       for (k = 0; k < dims; ++k)                                                           \
         w[i] += fabs(x[k].x[i]);                                                           \
     }                                                                                      \
-    if (w[1] > w[0]) {                                                                     \
-      i0 = 1;                                                                              \
-      i1 = 0;                                                                              \
-    }                                                                                      \
-    for (i = 2; i < K; ++i)                                                                \
-      if (w[i] > w[i0]) {                                                                  \
-        i1 = i0;                                                                           \
-        i0 = i;                                                                            \
-      } else if (w[i] > w[i1])                                                             \
-        i1 = i;                                                                            \
+    slrt_noise_two_largest(w, K, &i0, &i1);                                                \
     a->dims = dims;                                                                        \
     for (k = 0; k < dims; ++k) {                                                           \
       double rho = x[k].r;                                                                 \
@@ -261,7 +252,7 @@ SLRT_NOISE_AREA_BOUNDED(slrt_aa8, slrt_aa8_, 8)
 static void slrt_aaf_area(int dims, const slrt_aaf x[], slrt_noise_area *a) {
   unsigned ids[SLRT_NOISE_MAX_DIMS * SLRT_AAF_CAP];
   double w[SLRT_NOISE_MAX_DIMS * SLRT_AAF_CAP];
-  int n = 0, i, j, k, i0 = -1, i1 = -1;
+  int n = 0, i, j, k, i0, i1;
   for (k = 0; k < dims; ++k)
     for (i = 0; i < x[k].n; ++i) {
       for (j = 0; j < n && ids[j] != x[k].id[i]; ++j)
@@ -272,12 +263,7 @@ static void slrt_aaf_area(int dims, const slrt_aaf x[], slrt_noise_area *a) {
       }
       w[j] += fabs(x[k].x[i]);
     }
-  for (j = 0; j < n; ++j)
-    if (i0 < 0 || w[j] > w[i0]) {
-      i1 = i0;
-      i0 = j;
-    } else if (i1 < 0 || w[j] > w[i1])
-      i1 = j;
+  slrt_noise_two_largest(w, n, &i0, &i1);
   a->dims = dims;
   for (k = 0; k < dims; ++k) {
     double rho = x[k].r;

@@ -29,12 +29,12 @@
     int i;                                                                               \
     if (dims < 1 || dims > 4)                                                            \
       return P##entire();                                                                \
-    for (i = 0; i < dims; ++i) {                                                         \
+    for (i = 0; i < dims; ++i)                                                           \
       xf[i] = x[i].f;                                                                    \
-      xh[i] = P##range(x[i]);                                                            \
-    }                                                                                    \
     if (method == SLRT_NOISE_AA_BEST)                                                    \
       return P##own(BP##noise_signed(dims, xf, period, channel, method));                \
+    for (i = 0; i < dims; ++i)                                                           \
+      xh[i] = P##range(x[i]);                                                            \
     return P##from_form(BP##noise_signed(dims, xf, period, channel, method),             \
                         slrt_ia_noise_signed(dims, xh, period, channel));                \
   }                                                                                      \

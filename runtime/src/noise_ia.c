@@ -142,7 +142,7 @@ static int taylorRange(int dims, const slrt_interval x[], const double period[],
   slrt_noise_area area;
   slrt_interval E;
   double b[SLRT_NOISE_MAX_DIMS], rad[SLRT_NOISE_MAX_DIMS];
-  int k, k0 = 0, k1 = -1;
+  int k, k0, k1;
   area.dims = dims;
   *widest = 0.0;
   for (k = 0; k < dims; ++k) {
@@ -152,12 +152,7 @@ static int taylorRange(int dims, const slrt_interval x[], const double period[],
       return 0;
     *widest = rad[k] > *widest ? rad[k] : *widest;
   }
-  for (k = 1; k < dims; ++k)
-    if (rad[k] > rad[k0]) {
-      k1 = k0;
-      k0 = k;
-    } else if (k1 < 0 || rad[k] > rad[k1])
-      k1 = k;
+  slrt_noise_two_largest(rad, dims, &k0, &k1);
   for (k = 0; k < dims; ++k) {
     area.a[k][0] = k == k0 ? rad[k] : 0.0;
     area.a[k][1] = k == k1 ? rad[k] : 0.0;

@@ -96,6 +96,22 @@ static inline slrt_interval slrt_noise_ia_scale(slrt_interval a, double k) {
   return slrt_ia_scale(slrt_noise_ia_flush(a), k);
 }
 
+/** The indices of the largest and second largest of w[0 .. n-1] (the first of equal
+ *  ones; -1 when there are fewer than one / two): the two directions of an input set
+ *  that slrt_noise_area_signed cuts. */
+static inline void slrt_noise_two_largest(const double w[], int n, int *first,
+                                          int *second) {
+  int i, i0 = -1, i1 = -1;
+  for (i = 0; i < n; ++i)
+    if (i0 < 0 || w[i] > w[i0]) {
+      i1 = i0;
+      i0 = i;
+    } else if (i1 < 0 || w[i] > w[i1])
+      i1 = i;
+  *first = i0;
+  *second = i1;
+}
+
 /** The body of slrt_ia_lerp01 (noise_ia.c, where its error bound is derived), inline
  *  for the noise code's inner loops. */
 static inline slrt_interval slrt_noise_lerp01(slrt_interval a, slrt_interval b,
