@@ -5,6 +5,7 @@
 find_package(Threads REQUIRED)
 slc_add_library(slcSampler SOURCES
   CompiledShader.cpp
+  Displacement.cpp
   RangeLight.cpp
   RangeShader.cpp
   Output.cpp

@@ -7,6 +7,8 @@
 
 #include "sampler/CompiledShader.h"
 
+#include "sampler/Displacement.h"
+
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -20,11 +22,7 @@ static slrt_vec3 v3(const glm::dvec3 &V) { return {V.x, V.y, V.z}; }
 /// into the original block, which owns them).
 static void *privateCopy(const ParamBlock &Params) {
   thread_local std::vector<std::max_align_t> Buffer;
-  size_t Words = Params.size() / sizeof(std::max_align_t) + 1;
-  if (Buffer.size() < Words)
-    Buffer.resize(Words);
-  std::memcpy(Buffer.data(), Params.data(), Params.size());
-  return Buffer.data();
+  return Params.copyTo(Buffer);
 }
 
 PointCompiledShader::PointCompiledShader(const ShaderModule &Module,
@@ -98,28 +96,79 @@ std::array<double, 3> PointCompiledShader::shadePoint(double U, double V, double
   return shadeOutputs(U, V, Du, Dv).Ci;
 }
 
+/// Fills \p St's at_du / at_dv for a shader of descriptor \p D at (U, V): the
+/// partial derivatives of the globals (deriv_mode 1) or the globals one du and one
+/// dv away (RenderMan's divided differences), from \p Shifted; nothing when the
+/// shader takes no derivatives.
+template <class ShiftedFn>
+static void fillDerivativeGlobals(const slrt_shader_desc &D, const Surface &Surf, double U,
+                                  double V, double Du, double Dv, ShiftedFn Shifted,
+                                  slrt_point_state &St, slrt_point_globals &AtDu,
+                                  slrt_point_globals &AtDv) {
+  if (!D.needs_derivs)
+    return;
+  if (D.deriv_mode == 1) {
+    SurfaceDerivatives<PointArith> SD =
+        evaluateDerivatives<PointArith>(Surf, {U, V, 0, 0}, Du, Dv);
+    AtDu = derivativeGlobals(SD.DU);
+    AtDv = derivativeGlobals(SD.DV);
+  } else {
+    AtDu = Shifted(U + Du, V);
+    AtDv = Shifted(U, V + Dv);
+  }
+  St.at_du = &AtDu;
+  St.at_dv = &AtDv;
+}
+
+slrt_point_globals PointCompiledShader::shadedGlobalsAt(double U, double V, double Du,
+                                                        double Dv) const {
+  slrt_point_globals G = globalsAt(U, V, Du, Dv);
+  if (!Sc.Displace || !Sc.Displace->Point)
+    return G;
+  // The displacement shader over the undisplaced surface (Displacement.h).
+  const Displacement &Disp = *Sc.Displace;
+  const DisplacementBuild &B = *Disp.Point;
+  const slrt_shader_desc &D = B.desc();
+  slrt_point_state St;
+  std::memset(&St, 0, sizeof(St));
+  St.g = G;
+  slrt_point_globals AtDu, AtDv;
+  fillDerivativeGlobals(
+      D, Sc.Surf, U, V, Du, Dv,
+      [&](double SU, double SV) { return globalsAt(SU, SV, Du, Dv); }, St, AtDu, AtDv);
+  St.spaces = AbiSpaces.data();
+  St.num_spaces = int(AbiSpaces.size());
+  St.near_clip = 0.1;
+  St.far_clip = 1000.0;
+  D.eval(&St, displacementParamsCopy(*B.Params));
+  unsigned long Changed = Disp.changedGlobals(D);
+  if (Changed & (1ul << SLRT_G_N))
+    G.N = St.g.N;
+  if (Changed & (1ul << SLRT_G_P)) {
+    G.P = G.Ps = St.g.P;
+    G.I = v3(incidentVector(Sc, Vec3T<PointArith>{G.P.x, G.P.y, G.P.z}));
+  }
+  return G;
+}
+
 PointOutputs PointCompiledShader::shadeOutputs(double U, double V, double Du,
                                                double Dv) const {
   const slrt_shader_desc &D = Module.desc();
   slrt_point_state St;
   std::memset(&St, 0, sizeof(St));
-  St.g = globalsAt(U, V, Du, Dv);
+  St.g = shadedGlobalsAt(U, V, Du, Dv);
   slrt_point_globals AtDu, AtDv;
-  if (D.needs_derivs && D.deriv_mode == 1) {
-    // -deriv=ad: the partial derivatives of the globals at the point.
-    SurfaceDerivatives<PointArith> SD =
-        evaluateDerivatives<PointArith>(Sc.Surf, {U, V, 0, 0}, Du, Dv);
-    AtDu = derivativeGlobals(SD.DU);
-    AtDv = derivativeGlobals(SD.DV);
-    St.at_du = &AtDu;
-    St.at_dv = &AtDv;
-  } else if (D.needs_derivs) {
-    // RenderMan's divided differences: the globals one du and one dv away.
-    AtDu = globalsAt(U + Du, V, Du, Dv);
-    AtDv = globalsAt(U, V + Dv, Du, Dv);
-    St.at_du = &AtDu;
-    St.at_dv = &AtDv;
-  }
+  // The shifted globals are displaced too when the surface reads there what the
+  // displacement changes (displacementError refuses the same under -deriv=ad).
+  bool ShiftedDisplaced = Sc.Displace && Sc.Displace->Point &&
+                          readsShiftedDisplaced(*Sc.Displace, *Sc.Displace->Point, D);
+  fillDerivativeGlobals(
+      D, Sc.Surf, U, V, Du, Dv,
+      [&](double SU, double SV) {
+        return ShiftedDisplaced ? shadedGlobalsAt(SU, SV, Du, Dv)
+                                : globalsAt(SU, SV, Du, Dv);
+      },
+      St, AtDu, AtDv);
   thread_local std::vector<slrt_light_sample> Lights;
   Lights.clear();
   if (D.uses_lighting)

@@ -17,6 +17,9 @@
 // in RenderMan (illuminance never visits it). Camera-space clipping depths for depth(): near 0.1,
 // far 1000.
 //
+// With a displacement shader in the scene (Scene::Displace), the surface sees the
+// P and N it leaves (sampler/Displacement.h).
+//
 // The IA and AA counterpart is RangeCompiledShader (sampler/RangeShader.h).
 //
 //===----------------------------------------------------------------------===//
@@ -57,6 +60,8 @@ public:
 
 private:
   slrt_point_globals globalsAt(double U, double V, double Du, double Dv) const;
+  /// globalsAt after the scene's displacement shader, when it has one.
+  slrt_point_globals shadedGlobalsAt(double U, double V, double Du, double Dv) const;
 
   const ShaderModule &Module;
   const ParamBlock &Params;

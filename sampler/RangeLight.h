@@ -251,9 +251,7 @@ RangeLightResult<Types> evalRangeLight(const RangeLight &Light, const RangeLight
   }
   const ParamBlock &P = Light.params();
   thread_local std::vector<std::max_align_t> Block;
-  Block.resize(P.size() / sizeof(std::max_align_t) + 1);
-  std::memcpy(Block.data(), P.data(), P.size());
-  D.eval_range(&St, Block.data());
+  D.eval_range(&St, P.copyTo(Block));
   RangeLightResult<Types> R;
   typename Types::Light &L = R.Light;
   std::memset(&L, 0, sizeof(L));
@@ -402,9 +400,7 @@ Outputs evalOverLights(const typename Types::State &Base, const CellLights<Types
     typename Types::State St = Base;
     St.lights = Lights.data();
     St.num_lights = int(Lights.size());
-    Block.resize(Params.size() / sizeof(std::max_align_t) + 1);
-    std::memcpy(Block.data(), Params.data(), Params.size());
-    Eval(&St, Block.data());
+    Eval(&St, Params.copyTo(Block));
     LoopCapHits = std::max<unsigned long>(LoopCapHits, St.loop_cap_hits);
     for (int I = 0; I < 3; ++I) {
       slrt_interval Ci = A::range(I == 0 ? St.g.Ci.x : I == 1 ? St.g.Ci.y : St.g.Ci.z);

@@ -42,6 +42,9 @@ makeRangeShader(const ShaderModule &Module, const ParamBlock &Params, const Scen
     return error(Why);
   if (!D.eval_range)
     return error("'" + Module.objectPath() + "' has no range entry point (eval_range)");
+  Why = displacementError(Sc, D);
+  if (!Why.empty())
+    return error(Why);
   RangeEvalFn E = D.eval_range;
   if (D.mode == SLRT_MODE_IA)
     return std::make_unique<RangeCompiledShader<IntervalArith>>(Module, Params, Sc, E);

@@ -15,6 +15,8 @@
 //   - the built-in lights in the same arithmetic (evaluateBuiltinLight);
 //   - calls eval_range on a private copy of the parameter block and returns the
 //     hull of Ci per channel; loop_cap_hits go into SampleContext::LoopCapHits.
+// A displacement shader in the scene (Scene::Displace) runs first, in the same
+// arithmetic, and the surface sees the P and N it leaves (sampler/Displacement.h).
 // Compiled light shaders are evaluated in the same arithmetic per cell, with
 // Ps = the surface's P (sampler/RangeLight.h); a scene whose compiled lights have
 // no build in that arithmetic is refused by rangeSupportError.
@@ -25,6 +27,7 @@
 #define SLC_SAMPLER_RANGESHADER_H
 
 #include "sampler/CompiledShader.h"
+#include "sampler/Displacement.h"
 #include "sampler/RangeLight.h"
 #include "sampler/Sampler.h"
 #include "sampler/Scene.h"
@@ -115,9 +118,10 @@ public:
     } else {
       S = evaluateStreams<A>(Sc.Surf, C, Du, Dv, {Derivs, Derivs});
     }
+    unsigned long DispCapHits = 0; // the displacement's, added to the surface's
     typename Types::State St;
     std::memset(&St, 0, sizeof(St));
-    St.g = globals(S.Main);
+    St.g = shadedGlobals(S.Main, C, Du, Dv, DispCapHits);
     typename Types::Globals AtDu, AtDv;
     if (AD) {
       AtDu = derivativeGlobals(SD->DU);
@@ -125,16 +129,25 @@ public:
       St.at_du = &AtDu;
       St.at_dv = &AtDv;
     } else if (Derivs) {
-      AtDu = globals(*S.AtUPlusDu);
-      AtDv = globals(*S.AtVPlusDv);
+      // Displaced there too when the surface reads what the displacement changes
+      // (displacementError refuses the same under -deriv=ad).
+      if (Sc.Displace && Sc.Displace->Range &&
+          readsShiftedDisplaced(*Sc.Displace, *Sc.Displace->Range, D)) {
+        AtDu = shadedGlobals(*S.AtUPlusDu, shifted(C, Du, 0), Du, Dv, DispCapHits);
+        AtDv = shadedGlobals(*S.AtVPlusDv, shifted(C, 0, Dv), Du, Dv, DispCapHits);
+      } else {
+        AtDu = globals(*S.AtUPlusDu);
+        AtDv = globals(*S.AtVPlusDv);
+      }
       St.at_du = &AtDu;
       St.at_dv = &AtDv;
     }
-    // Built-in and compiled lights; lights of undecided admission make several
-    // evaluations whose ranges are joined (sampler/RangeLight.h).
+    // Built-in and compiled lights (at the displaced P); lights of undecided
+    // admission make several evaluations whose ranges are joined
+    // (sampler/RangeLight.h).
     CellLights<Types> Lights;
     if (D.uses_lighting)
-      Lights = gatherCellLights<A, Types>(Sc, C, Du, Dv, S.Main.P, AbiSpaces,
+      Lights = gatherCellLights<A, Types>(Sc, C, Du, Dv, vec(St.g.P), AbiSpaces,
                                           lightExtrasOf(D));
     St.spaces = AbiSpaces.data();
     St.num_spaces = int(AbiSpaces.size());
@@ -143,7 +156,7 @@ public:
     unsigned long CapHits = 0;
     RangeOutputs R = evalOverLights<A, Types, RangeOutputs>(St, Lights, Eval, Params,
                                                             CapHits);
-    Ctx.LoopCapHits += CapHits;
+    Ctx.LoopCapHits += CapHits + DispCapHits;
     return R;
   }
 
@@ -158,6 +171,10 @@ private:
   }
   static Triple constant(const glm::dvec3 &V) {
     return triple(Vec3T<A>::constant(V.x, V.y, V.z));
+  }
+  static Vec3T<A> vec(const Triple &T) { return {T.x, T.y, T.z}; }
+  static Cell shifted(const Cell &C, double DU, double DV) {
+    return {C.U0, C.V0, C.HU, C.HV, C.OffU + DU, C.OffV + DV};
   }
   static std::array<slrt_interval, 3> ranges(const Triple &T) {
     return {A::range(T.x), A::range(T.y), A::range(T.z)};
@@ -185,6 +202,51 @@ private:
     R.Ps = R.P;
     R.alpha = A::constant(1.0);
     R.ncomps = 3.0;
+    return R;
+  }
+
+  /// The globals over cell \p Cc (surface globals \p G) as the surface shader sees
+  /// them: after the scene's displacement shader when it has one, whose P and N
+  /// keep only the input symbols (Displacement.h); its loop-cap hits go into
+  /// \p CapHits.
+  typename Types::Globals shadedGlobals(const SurfaceGlobals<A> &G, const Cell &Cc,
+                                        double Du, double Dv,
+                                        unsigned long &CapHits) const {
+    typename Types::Globals R = globals(G);
+    if (!Sc.Displace || !Sc.Displace->Range)
+      return R;
+    const Displacement &Disp = *Sc.Displace;
+    const DisplacementBuild &B = *Disp.Range;
+    const slrt_shader_desc &D = B.desc();
+    typename Types::State St;
+    std::memset(&St, 0, sizeof(St));
+    St.g = R;
+    typename Types::Globals AtDu, AtDv;
+    if (D.needs_derivs) {
+      if (D.deriv_mode == 1) {
+        SurfaceDerivatives<A> SD = evaluateDerivatives<A>(Sc.Surf, Cc, Du, Dv);
+        AtDu = derivativeGlobals(SD.DU);
+        AtDv = derivativeGlobals(SD.DV);
+      } else {
+        AtDu = globals(evaluateSurface<A>(Sc.Surf, shifted(Cc, Du, 0), Du, Dv));
+        AtDv = globals(evaluateSurface<A>(Sc.Surf, shifted(Cc, 0, Dv), Du, Dv));
+      }
+      St.at_du = &AtDu;
+      St.at_dv = &AtDv;
+    }
+    St.spaces = AbiSpaces.data();
+    St.num_spaces = int(AbiSpaces.size());
+    St.near_clip = 0.1;
+    St.far_clip = 1000.0;
+    D.eval_range(&St, displacementParamsCopy(*B.Params));
+    CapHits += St.loop_cap_hits;
+    unsigned long Changed = Disp.changedGlobals(D);
+    if (Changed & (1ul << SLRT_G_N))
+      R.N = keepInputSymbols3(St.g.N);
+    if (Changed & (1ul << SLRT_G_P)) {
+      R.P = R.Ps = keepInputSymbols3(St.g.P);
+      R.I = triple(incidentVector<A>(Sc, vec(R.P)));
+    }
     return R;
   }
 

@@ -48,6 +48,7 @@
 namespace slc::sampler {
 
 class RangeLight; // sampler/RangeLight.h
+struct Displacement; // sampler/Displacement.h
 
 /// A surface point as a light shader reads it: Ps (current space) and, for a light
 /// shader that takes derivatives (descriptor needs_derivs), what its at_du / at_dv
@@ -128,6 +129,9 @@ struct Scene {
   /// "shader" to "object"; identity by default.
   glm::dmat4 ShaderToObject{1.0};
   std::vector<LightSpec> Lights;
+  /// A displacement shader run before the surface shader (null: none;
+  /// sampler/Displacement.h).
+  std::shared_ptr<const Displacement> Displace;
 
   /// The defaults listed at the top of this file.
   static Scene defaults();

@@ -86,6 +86,10 @@ public:
   size_t size() const { return Size; }
   /// Keeps \p S alive as long as the block and returns its C string.
   const char *keepString(std::string S);
+  /// Copies the block's bytes into \p Buffer (grown as needed) and returns its
+  /// data: a private copy for one evaluation, whose string pointers still point
+  /// into this block (which owns them).
+  void *copyTo(std::vector<std::max_align_t> &Buffer) const;
 
 private:
   size_t Size;

@@ -26,6 +26,14 @@ ParamBlock::ParamBlock(size_t Size)
   std::memset(Storage.data(), 0, Storage.size() * sizeof(std::max_align_t));
 }
 
+void *ParamBlock::copyTo(std::vector<std::max_align_t> &Buffer) const {
+  size_t Words = Size / sizeof(std::max_align_t) + 1;
+  if (Buffer.size() < Words)
+    Buffer.resize(Words);
+  std::memcpy(Buffer.data(), Storage.data(), Size);
+  return Buffer.data();
+}
+
 const char *ParamBlock::keepString(std::string S) {
   Strings.push_back(std::make_unique<std::string>(std::move(S)));
   return Strings.back()->c_str();

@@ -121,10 +121,12 @@ SoundnessResult checkSoundness(const RangeAreaShader &Range, const PointOutputsF
   return Res;
 }
 
-llvm::Expected<SoundnessResult>
-checkLitSoundness(const std::string &SurfacePath, const std::string &Mode, Scene Sc,
-                  const std::vector<CompiledLightFile> &Lights, const LoaderOptions &Base,
-                  const SoundnessOptions &Opts) {
+/// checkLitSoundness and checkDisplacedSoundness (\p Disp null: no displacement).
+static llvm::Expected<SoundnessResult>
+checkSceneSoundness(const std::string &SurfacePath, const std::string &Mode, Scene Sc,
+                    const DisplacementFile *Disp,
+                    const std::vector<CompiledLightFile> &Lights, const LoaderOptions &Base,
+                    const SoundnessOptions &Opts) {
   LoaderOptions PO = Base, RO = Base;
   PO.Mode = "point";
   RO.Mode = Mode;
@@ -141,6 +143,16 @@ checkLitSoundness(const std::string &SurfacePath, const std::string &Mode, Scene
       return L.takeError();
     Sc.Lights.push_back(std::move(*L));
   }
+  if (Disp) {
+    auto D = loadDisplacement(Disp->Path, Disp->Assignments, Disp->Mode, Base,
+                              &(*RangeM)->desc(), /*AlsoPoint=*/true);
+    if (!D)
+      return D.takeError();
+    Sc.Displace = std::move(*D);
+    std::string Why = displacementError(Sc, (*PointM)->desc());
+    if (!Why.empty())
+      return llvm::createStringError(llvm::inconvertibleErrorCode(), Why);
+  }
   ParamBlock PP = (*PointM)->defaultParams(), RP = (*RangeM)->defaultParams();
   PointCompiledShader Point(**PointM, PP, Sc);
   auto Range = makeRangeShader(**RangeM, RP, Sc);
@@ -152,6 +164,21 @@ checkLitSoundness(const std::string &SurfacePath, const std::string &Mode, Scene
         return Point.shadeOutputs(U, V, Du, Dv);
       },
       Opts);
+}
+
+llvm::Expected<SoundnessResult>
+checkLitSoundness(const std::string &SurfacePath, const std::string &Mode, Scene Sc,
+                  const std::vector<CompiledLightFile> &Lights, const LoaderOptions &Base,
+                  const SoundnessOptions &Opts) {
+  return checkSceneSoundness(SurfacePath, Mode, std::move(Sc), nullptr, Lights, Base, Opts);
+}
+
+llvm::Expected<SoundnessResult>
+checkDisplacedSoundness(const std::string &SurfacePath, const std::string &Mode,
+                        Scene Sc, const DisplacementFile &Disp,
+                        const std::vector<CompiledLightFile> &Lights,
+                        const LoaderOptions &Base, const SoundnessOptions &Opts) {
+  return checkSceneSoundness(SurfacePath, Mode, std::move(Sc), &Disp, Lights, Base, Opts);
 }
 
 BakeConsistency checkBakeConsistency(const SampleResult &Range, const SampleResult &MC) {

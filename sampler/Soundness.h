@@ -27,6 +27,8 @@
 // checkLitSoundness runs the same check for a surface lit by compiled light
 // shaders (their point builds for the point surface, their builds in the range
 // surface's arithmetic for the range one, sampler/RangeLight.h).
+// checkDisplacedSoundness does the same with a displacement shader before the
+// surface (both builds, as for the lights).
 // checkBakeConsistency compares a range bake with a Monte Carlo bake of the same
 // grid: every pixel's Monte Carlo min and max must lie inside its range bounds.
 //
@@ -36,6 +38,7 @@
 #define SLC_SAMPLER_SOUNDNESS_H
 
 #include "sampler/CompiledShader.h"
+#include "sampler/Displacement.h"
 #include "sampler/RangeShader.h"
 
 #include <functional>
@@ -95,6 +98,24 @@ llvm::Expected<SoundnessResult>
 checkLitSoundness(const std::string &SurfacePath, const std::string &Mode, Scene Sc,
                   const std::vector<CompiledLightFile> &Lights, const LoaderOptions &Base,
                   const SoundnessOptions &Opts);
+
+/// A displacement shader for checkDisplacedSoundness: its file, "name=value"
+/// parameter assignments and what the surface keeps of it.
+struct DisplacementFile {
+  std::string Path;
+  std::vector<std::string> Assignments;
+  DisplacementMode Mode = DisplacementMode::Geometry;
+};
+
+/// checkLitSoundness with the displacement shader \p Disp run before the surface
+/// (sampler/Displacement.h): its point build before the point surface, its build
+/// in the range surface's arithmetic before the range one. An error when a build
+/// fails or the scene cannot use the displacement (displacementError).
+llvm::Expected<SoundnessResult>
+checkDisplacedSoundness(const std::string &SurfacePath, const std::string &Mode,
+                        Scene Sc, const DisplacementFile &Disp,
+                        const std::vector<CompiledLightFile> &Lights,
+                        const LoaderOptions &Base, const SoundnessOptions &Opts);
 
 // ---- baked textures against Monte Carlo point sampling -------------------------
 

@@ -2,7 +2,8 @@
 # The main job's work after the build (README.md, scripts/main.sh):
 #   1. compile check: slc -fsyntax-only on every example (examples/*.sl and
 #      examples/*/*.sl); one line per shader;
-#   2. bake every SURFACE example of examples/*.sl on the default sphere with
+#   2. bake every SURFACE example of examples/*.sl, and plastic under every
+#      DISPLACEMENT example (plastic+<name>, --displacement), on the default sphere with
 #      slsample in point, IA and AA mode (128x128 by default, --res N for NxN,
 #      --full for 512x512), writing images and statistics to out/bake/<shader>-<mode>*;
 #   3. a summary table: shader, mode, share of pixels with error < 5 % and < 1 %,
@@ -53,13 +54,24 @@ export SLC_CACHE_DIR=${SLC_CACHE_DIR:-$PWD/out/cache}
 bakefail=0; unsupported=0; rows=$bakedir/summary.tsv
 : >"$rows"
 echo
-echo "baking surface examples at ${res}x${res} (point, ia, aa) into $bakedir/"
+echo "baking surface examples (and plastic under each displacement example) at ${res}x${res} (point, ia, aa) into $bakedir/"
+# Surfaces alone, and each displacement example under plastic (name
+# plastic+<displacement>, slsample --displacement).
+jobs=()
 for f in examples/*.sl; do
-  grep -qE '^[[:space:]]*surface[[:space:]]' "$f" || continue
-  name=$(basename "$f" .sl)
+  if grep -qE '^[[:space:]]*surface[[:space:]]' "$f"; then
+    jobs+=("$(basename "$f" .sl)|$f|")
+  elif grep -qE '^[[:space:]]*displacement[[:space:]]' "$f"; then
+    jobs+=("plastic+$(basename "$f" .sl)|examples/plastic.sl|$f")
+  fi
+done
+for job in "${jobs[@]}"; do
+  IFS='|' read -r name f disp <<<"$job"
+  extra=()
+  [ -n "$disp" ] && extra=(--displacement "$disp")
   for mode in point ia aa; do
     prefix=$bakedir/$name-$mode; log=$prefix.log
-    if "$slsample" "$f" -I examples/include --mode=$mode --res "$res" \
+    if "$slsample" "$f" "${extra[@]}" -I examples/include --mode=$mode --res "$res" \
          --threads "$threads" --quiet -o "$prefix" >"$log" 2>&1; then
       printf '%s\t%s\t%s\n' "$name" "$mode" "$prefix-stats.json" >>"$rows"
     elif grep -qE 'not implemented|mode implementation' "$log"; then
@@ -82,18 +94,18 @@ for name, mode, what in rows:
         stats[(name, mode)] = d
         if mode == 'point':
             point_t[name] = d['seconds_per_sample']
-print('%-16s %-6s %8s %8s %10s %12s %9s' % ('shader', 'mode', '<5 %', '<1 %', 'max err',
+print('%-18s %-6s %8s %8s %10s %12s %9s' % ('shader', 'mode', '<5 %', '<1 %', 'max err',
                                           's/sample', '/point'))
 for name, mode, what in rows:
     d = stats.get((name, mode))
     if d is None:
-        print('%-16s %-6s %s' % (name, mode, what))
+        print('%-18s %-6s %s' % (name, mode, what))
         continue
     e = d['error']
     t = d['seconds_per_sample']
     ratio = '%9.2f' % (t / point_t[name]) if name in point_t and point_t[name] > 0 else '%9s' % '-'
     mx = e['max'] if isinstance(e['max'], str) else '%.4g' % e['max']
-    print('%-16s %-6s %7.1f%% %7.1f%% %10s %12.3g %s' % (
+    print('%-18s %-6s %7.1f%% %7.1f%% %10s %12.3g %s' % (
         name, mode, 100 * e['share_below_5_percent'], 100 * e['share_below_1_percent'],
         mx, t, ratio))
 PY

@@ -16,6 +16,10 @@ config.environment["PATH"] = os.pathsep.join(
 config.substitutions.append(("%slc-opt", os.path.join(config.slc_tools_dir, "slc-opt")))
 config.substitutions.append(("%slc", os.path.join(config.slc_tools_dir, "slc")))
 config.substitutions.append(("%examples", os.path.join(config.slc_src_root, "examples")))
+# The Companion's original shaders, when the build found them (testsuite/CMakeLists.txt).
+if getattr(config, "companion_dir", ""):
+    config.available_features.add("companion")
+    config.substitutions.append(("%companion", config.companion_dir))
 # %cc compiles emitted C against the runtime exactly as the product does.
 config.substitutions.append(
     ("%cc", "%s -std=c99 -Wall -Wextra -Werror -O2 -I%s" % (config.clang, config.runtime_include)))

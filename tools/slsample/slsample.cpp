@@ -9,6 +9,7 @@
 
 #include "driver/ToolOptions.h"
 #include "sampler/CompiledShader.h"
+#include "sampler/Displacement.h"
 #include "sampler/Output.h"
 #include "sampler/RangeLight.h"
 #include "sampler/RangeShader.h"
@@ -63,6 +64,20 @@ static cl::list<std::string>
                     "distant:F:T[:I[:RGB]], ambient[:I[:RGB]], or "
                     "shader:FILE[:name=value]..."),
            cl::cat(Cat));
+static cl::opt<std::string>
+    DisplacementFile("displacement",
+                     cl::desc("A displacement shader run before the surface shader "
+                              "(built in the surface's arithmetic)"),
+                     cl::value_desc("shader.sl|.c|.so"), cl::init(""), cl::cat(Cat));
+static cl::list<std::string>
+    DisplacementParams("displacement-param",
+                       cl::desc("Set a displacement shader parameter name=value"),
+                       cl::value_desc("name=value"), cl::cat(Cat));
+static cl::opt<std::string>
+    DisplacementModeOpt("displacement-mode",
+                        cl::desc("What the surface keeps of the displacement: geometry "
+                                 "(P and N, the default) or bump (N only)"),
+                        cl::init("geometry"), cl::cat(Cat));
 static cl::opt<std::string> SurfaceName("surface",
                                         cl::desc("sphere, plane, cylinder or torus"),
                                         cl::init("sphere"), cl::cat(Cat));
@@ -153,6 +168,23 @@ static llvm::Error setUpScene(Scene &Sc, const slrt_shader_desc *RangeSurface) {
                                      "bad --eye: " + llvm::toString(E.takeError()));
     Sc.Eye = *E;
   }
+  if (!DisplacementFile.empty()) {
+    auto Mode = parseDisplacementMode(DisplacementModeOpt);
+    if (!Mode)
+      return Mode.takeError();
+    std::vector<std::string> Assignments(DisplacementParams.begin(),
+                                         DisplacementParams.end());
+    auto Disp = loadDisplacement(DisplacementFile, Assignments, *Mode, loaderOptions(),
+                                 RangeSurface);
+    if (!Disp)
+      return Disp.takeError();
+    Sc.Displace = std::move(*Disp);
+  } else if (DisplacementParams.getNumOccurrences() ||
+             DisplacementModeOpt.getNumOccurrences()) {
+    return llvm::createStringError(llvm::inconvertibleErrorCode(),
+                                   "--displacement-param and --displacement-mode need "
+                                   "--displacement FILE");
+  }
   if (!Lights.empty())
     Sc.Lights.clear();
   for (const std::string &Spec : Lights) {
@@ -212,6 +244,9 @@ int main(int Argc, char **Argv) {
   if (!Module)
     return fail(Module.takeError());
   const slrt_shader_desc &D = (*Module)->desc();
+  if (D.kind == SLRT_DISPLACEMENT)
+    return fail("'" + Input + "' is a displacement shader: give a surface shader and "
+                "pass this one with --displacement");
   if (D.kind != SLRT_SURFACE)
     return fail("'" + Input + "' is not a surface shader");
   // The lights after the surface: compiled lights of a range run are built in the
@@ -219,6 +254,9 @@ int main(int Argc, char **Argv) {
   Scene Sc = Scene::defaults();
   if (llvm::Error E = setUpScene(Sc, Mode == "point" ? nullptr : &D))
     return fail(std::move(E));
+  std::string DispWhy = displacementError(Sc, D);
+  if (!DispWhy.empty())
+    return fail(DispWhy);
   ParamBlock Block = (*Module)->defaultParams();
   for (const std::string &P : Params)
     if (llvm::Error E = (*Module)->setParamAssignment(Block, P))
@@ -239,6 +277,13 @@ int main(int Argc, char **Argv) {
   }
   for (const std::string &P : Params)
     Info.Settings["p " + P.substr(0, P.find('='))] = P.substr(P.find('=') + 1);
+  if (Sc.Displace) {
+    Info.Settings["displacement"] = DisplacementFile;
+    Info.Settings["displacement mode"] = DisplacementModeOpt;
+    for (const std::string &P : DisplacementParams)
+      Info.Settings["displacement p " + P.substr(0, P.find('='))] =
+          P.substr(P.find('=') + 1);
+  }
   if (llvm::Error E = writeOutputs(OutPrefix, R, Info))
     return fail(std::move(E));
   if (!Quiet)
