@@ -77,6 +77,8 @@ public:
   void emitOp(const ir::Op &O);
   void emitConstant(const ir::Op &O);
   void emitTemplated(const ir::Op &O);
+  std::string templatedExpr(const ir::Op &O);
+  bool emitHostDifference(const ir::Op &O);
   void emitCall(const ir::Op &O);
   void emitStream(const ir::Op &O);
   void emitInputDeriv(const ir::Op &O);

@@ -73,18 +73,25 @@ void Emitter::emitConstant(const ir::Op &O) {
 }
 
 void Emitter::emitTemplated(const ir::Op &O) {
+  std::string E = templatedExpr(O);
+  if (!E.empty())
+    define(O.result(), E);
+}
+
+std::string Emitter::templatedExpr(const ir::Op &O) {
   std::string Key = O.name();
   Key += '.';
   for (ir::Value *V : O.operands())
     Key += shape(V->type());
   bool Range = range() && O.result()->isVarying();
   if (O.code() == OpCode::Select) {
-    if (Range && O.operand(0)->isVarying())
-      return fail("select on a varying condition left after if-conversion");
-    define(O.result(), "(" + name(O.operand(0)) + " ? " +
-                           (Range ? lift(O.operand(1)) : name(O.operand(1))) + " : " +
-                           (Range ? lift(O.operand(2)) : name(O.operand(2))) + ")");
-    return;
+    if (Range && O.operand(0)->isVarying()) {
+      fail("select on a varying condition left after if-conversion");
+      return "";
+    }
+    return "(" + name(O.operand(0)) + " ? " +
+           (Range ? lift(O.operand(1)) : name(O.operand(1))) + " : " +
+           (Range ? lift(O.operand(2)) : name(O.operand(2))) + ")";
   }
   // Uniform results are computed in double even in the range modes.
   const ModeDescriptor &M = Range || !range() ? Mode : pointMode();
@@ -107,9 +114,37 @@ void Emitter::emitTemplated(const ir::Op &O) {
   if (It == M.OpTemplates.end()) {
     fail(std::string("no ") + Mode.Name + "-mode code for op '" + Key + "'" +
          (Range ? " on varying values" : ""));
-    return;
+    return "";
   }
-  define(O.result(), expand(It->second, O.operands(), &M, Range));
+  return expand(It->second, O.operands(), &M, Range);
+}
+
+/// Range modes: `sub (stream.u %G), %G` of a global G -- the step of a divided
+/// difference (passes/DerivativeExpansion.h) -- is the host's difference
+/// st->delta_du->G (delta_dv for stream.v) when the host gives one (slrt/abi.h).
+/// Enclosed jointly with the main globals, it is tighter than the difference of the
+/// two streams' forms, whose independent error radii add in bounded AA and whose
+/// whole widths add in IA. Without one (NULL) the difference is computed as before.
+bool Emitter::emitHostDifference(const ir::Op &O) {
+  if (!range() || !O.result()->isVarying())
+    return false;
+  const ir::Value *Shifted = O.operand(0), *G = O.operand(1);
+  const ir::Op *S = Shifted->owner(), *Def = G->owner();
+  if (!S || (S->code() != OpCode::StreamU && S->code() != OpCode::StreamV) ||
+      S->operand(0) != G || !Def || Def->code() != OpCode::Global)
+    return false;
+  const std::string &Sym = Def->symbol();
+  if (Sym == "L" || Sym == "Cl" || Sym == "Ol" || globalId(Sym) < 0)
+    return false; // the per-light globals' shifted values come with the light
+  std::string Sub = templatedExpr(O);
+  if (Sub.empty())
+    return true; // the failure is recorded
+  std::string Field =
+      std::string("st->") + (S->code() == OpCode::StreamU ? "delta_du" : "delta_dv");
+  define(O.result(), "(" + Field + " ? " +
+                         globalRead(Field + "->" + Sym, Sym, O.result()->type()) + " : " +
+                         Sub + ")");
+  return true;
 }
 
 void Emitter::emitCall(const ir::Op &O) {
@@ -738,6 +773,10 @@ void Emitter::emitOp(const ir::Op &O) {
     return emitIf(O);
   case OpCode::Loop:
     return emitLoop(O);
+  case OpCode::Sub:
+    if (emitHostDifference(O))
+      return;
+    return emitTemplated(O);
   default:
     return emitTemplated(O);
   }

@@ -15,6 +15,10 @@
 
 #include "llvm/Support/raw_ostream.h"
 
+#include <map>
+#include <set>
+#include <tuple>
+
 namespace slc {
 namespace passes {
 
@@ -71,7 +75,8 @@ void stripStores(Region &R) {
 
 class FuncExpander {
 public:
-  FuncExpander(Func &F, DerivativeInfo Info) : F(F), Info(std::move(Info)) {}
+  FuncExpander(Func &F, DerivativeInfo Info, bool Differences)
+      : F(F), Info(std::move(Info)), Differences(Differences) {}
 
   bool run() {
     streamParams();
@@ -304,11 +309,191 @@ private:
   /// (f.s - f) / d, where d is du or dv; zero for a uniform f.
   Value *divided(IRBuilder &B, Value *Fv, Stream S) {
     Value *Step = B.global(S == Stream::U ? "du" : "dv");
-    return B.div(B.sub(streamOf(Fv, S), Fv), Step);
+    return B.div(difference(B, Fv, S), Step);
   }
 
+  /// f.s - f: in range modes by the difference rules (delta), else the streams'
+  /// difference.
   Value *difference(IRBuilder &B, Value *Fv, Stream S) {
+    if (Differences) {
+      Value *D = delta(B, Fv, S);
+      return D ? D : zeroOf(B, Fv->type());
+    }
     return B.sub(streamOf(Fv, S), Fv);
+  }
+
+  //===-- differences (range modes) ---------------------------------------===//
+  //
+  // delta(x) = x.s - x, built from x's operands' differences where an identity
+  // gives it without subtracting two independently rounded enclosures:
+  //   a + b, a - b, -a          da + db, da - db, -da
+  //   a * b, dot, cross         da * b.s + a * db   (dot / cross of the same terms)
+  //   a / b                     (da - x * db) / b.s
+  //   cast, extract, triple     of the differences
+  //   transform (named spaces)  the transform of the difference as a vector
+  //   sin a                     2 cos(a + da/2) sin(da/2)
+  //   cos a                     -2 sin(a + da/2) sin(da/2)
+  //   length a                  dot(da, a.s + a) / (|a.s| + |a|)
+  //   normalize a               (da - x dlength(a)) / |a.s|
+  // (exact for real numbers; x.s is the op on the shifted stream, which the
+  // expansion has built). Anything else -- a global or parameter, an op with
+  // regions, any other builtin -- is x.s - x; for a global the emitter then reads
+  // the host's difference when it gives one (codegen: emitHostDifference). A
+  // uniform value or one with no stream has difference 0 (null here).
+
+  Value *delta(IRBuilder &B, Value *X, Stream S) {
+    if (!X->isVarying() || streamOf(X, S) == X)
+      return nullptr;
+    auto Key = std::make_tuple(X, S == Stream::U, &B.region());
+    if (auto It = Deltas.find(Key); It != Deltas.end())
+      return It->second;
+    Value *D = deltaRule(B, X, S);
+    if (!D) {
+      D = B.sub(streamOf(X, S), X);
+      // Loose unless it is a global's (the host's difference) or a parameter's.
+      Op *Def = X->owner();
+      if (Def && Def->code() != OpCode::Global)
+        Loose.insert(D);
+    }
+    Deltas[Key] = D;
+    return D;
+  }
+
+  /// Whether a difference was taken as f.u - f of a value that is not an input
+  /// (noise, abs, a loop's result, ...): its enclosure carries both streams' own
+  /// errors, so a product rule on it (da * b.u) multiplies that width by b.u's,
+  /// which loses against f.u - f itself. The nonlinear rules need every operand's
+  /// difference tight; the linear ones never lose.
+  bool loose(Value *D) const { return D && Loose.count(D); }
+
+  Value *orZero(IRBuilder &B, Value *D, const Type &T) { return D ? D : zeroOf(B, T); }
+  Value *looseIf(Value *D, bool IsLoose) {
+    if (IsLoose)
+      Loose.insert(D);
+    return D;
+  }
+
+  Value *deltaRule(IRBuilder &B, Value *X, Stream S) {
+    Op *O = X->owner();
+    if (!O || O->numRegions() || O->numResults() != 1)
+      return nullptr;
+    auto Op0 = [&] { return O->operand(0); };
+    auto D = [&](unsigned I) { return delta(B, O->operand(I), S); };
+    // A nonlinear rule only on tight operand differences (loose()).
+    auto AnyLoose = [&] {
+      bool L = false;
+      for (unsigned I = 0; I < O->numOperands(); ++I)
+        L |= loose(D(I));
+      return L;
+    };
+    auto Sh = [&](unsigned I) { return streamOf(O->operand(I), S); };
+    switch (O->code()) {
+    case OpCode::Add:
+    case OpCode::Sub: {
+      Value *A = D(0), *C = D(1);
+      if (!A && !C)
+        return zeroOf(B, X->type());
+      Value *R = O->code() == OpCode::Add
+                     ? (!A ? C : !C ? A : B.add(A, C))
+                     : (!C ? A : !A ? B.neg(C) : B.sub(A, C));
+      return looseIf(castTo(B, R, X->type()), loose(A) || loose(C));
+    }
+    case OpCode::Neg: {
+      Value *A = D(0);
+      return A ? looseIf(B.neg(A), loose(A)) : zeroOf(B, X->type());
+    }
+    case OpCode::Mul:
+    case OpCode::Dot:
+    case OpCode::Cross: {
+      if (O->numOperands() != 2 || AnyLoose())
+        return nullptr;
+      Value *A = D(0), *C = D(1);
+      auto Prod = [&](Value *L, Value *R) { return B.op(O->code(), {L, R}); };
+      Value *T1 = A ? Prod(A, Sh(1)) : nullptr;
+      Value *T2 = C ? Prod(O->operand(0), C) : nullptr;
+      if (!T1 && !T2)
+        return zeroOf(B, X->type());
+      return castTo(B, !T1 ? T2 : !T2 ? T1 : B.add(T1, T2), X->type());
+    }
+    case OpCode::Div: {
+      if (AnyLoose())
+        return nullptr;
+      Value *A = D(0), *C = D(1);
+      if (!A && !C)
+        return zeroOf(B, X->type());
+      Value *Num = !C ? A : !A ? B.neg(B.mul(X, C)) : B.sub(A, B.mul(X, C));
+      return castTo(B, B.div(Num, Sh(1)), X->type());
+    }
+    case OpCode::Cast:
+    case OpCode::Extract: {
+      Value *A = D(0);
+      if (!A)
+        return zeroOf(B, X->type());
+      if (O->code() == OpCode::Cast)
+        return looseIf(B.cast(A, X->type().Kind), loose(A));
+      std::vector<Value *> Ops = {A};
+      for (unsigned I = 1; I < O->numOperands(); ++I)
+        Ops.push_back(O->operand(I));
+      return looseIf(B.op(OpCode::Extract, Ops), loose(A));
+    }
+    case OpCode::Triple: {
+      Value *C[3];
+      for (unsigned I = 0; I < 3; ++I)
+        C[I] = orZero(B, D(I), O->operand(I)->type());
+      return looseIf(B.triple(X->type().Kind, C[0], C[1], C[2]), AnyLoose());
+    }
+    case OpCode::Transform: {
+      // Between named spaces (all affine: the host's world, object, shader and
+      // camera; an unknown name is the identity): d(M x + t) = M dx, a point's
+      // difference moving as a vector. A matrix operand may be projective: none.
+      unsigned Last = O->numOperands() - 1;
+      for (unsigned I = 0; I < Last; ++I)
+        if (O->operand(I)->type().Kind != TypeKind::String)
+          return nullptr;
+      Value *A = D(Last);
+      if (!A)
+        return zeroOf(B, X->type());
+      TypeKind K = O->operand(Last)->type().Kind;
+      Value *Dx = K == TypeKind::Point ? B.cast(A, TypeKind::Vector) : A;
+      std::vector<Value *> Ops = O->operands();
+      Ops[Last] = Dx;
+      Value *T = B.op(OpCode::Transform, Ops);
+      return looseIf(castTo(B, T, X->type()), loose(A));
+    }
+    case OpCode::Call:
+      break;
+    default:
+      return nullptr;
+    }
+    llvm::StringRef N = builtinBaseName(O->symbol());
+    if (O->numOperands() != 1 || AnyLoose())
+      return nullptr;
+    Type FT(TypeKind::Float);
+    if ((N == "sin" || N == "cos") && Op0()->type().Kind == TypeKind::Float) {
+      Value *A = D(0);
+      if (!A)
+        return zeroOf(B, X->type());
+      Value *Half = B.mul(A, B.constant(0.5));
+      Value *Mid = B.add(Op0(), Half);
+      Value *S1 = B.call("sin.ff", {Half}, FT);
+      Value *T = B.call(N == "sin" ? "cos.ff" : "sin.ff", {Mid}, FT);
+      return B.mul(B.mul(T, S1), B.constant(N == "sin" ? 2.0 : -2.0));
+    }
+    if ((N == "length" || N == "normalize") && Op0()->type().isTriple()) {
+      Value *A = D(0);
+      if (!A)
+        return zeroOf(B, X->type());
+      Value *Va = castTo(B, Op0(), Type(TypeKind::Vector));
+      Value *VaS = castTo(B, Sh(0), Type(TypeKind::Vector));
+      Value *Len = N == "length" ? X : B.call("length.fv", {Va}, FT);
+      Value *LenS = N == "length" ? streamOf(X, S) : B.call("length.fv", {VaS}, FT);
+      Value *DLen = B.div(B.dot(castTo(B, A, Type(TypeKind::Vector)), B.add(VaS, Va)),
+                          B.add(LenS, Len));
+      if (N == "length")
+        return DLen;
+      return castTo(B, B.div(B.sub(A, B.mul(X, DLen)), LenS), X->type());
+    }
+    return nullptr;
   }
 
   Value *zeroOf(IRBuilder &B, const Type &T) {
@@ -377,6 +562,10 @@ private:
   Func &F;
   DerivativeInfo Info;
   ValueMap MapU, MapV;
+  /// Range modes: f.s - f by the difference rules (delta).
+  bool Differences;
+  std::map<std::tuple<Value *, bool, Region *>, Value *> Deltas;
+  std::set<Value *> Loose;
   bool Changed = false;
 };
 
@@ -405,7 +594,8 @@ bool expandDerivatives(Module &M, const PassOptions &Opts) {
     return expandDerivativesAD(M, Opts);
   bool Changed = false;
   for (auto &F : M.funcs())
-    Changed |= FuncExpander(*F, analyzeDerivatives(*F, Opts.ForceDerivs))
+    Changed |= FuncExpander(*F, analyzeDerivatives(*F, Opts.ForceDerivs),
+                            M.config().Mode != ArithMode::Point)
                    .run();
   return Changed;
 }

@@ -17,6 +17,23 @@
 // where `du`, `dv` are the globals. Uniform values are the same in all streams and
 // are never copied.
 //
+// Differences (IA and AA builds). f.u - f is not taken as the difference of the two
+// streams' enclosures, whose independent errors add (both widths in IA, both error
+// radii in bounded AA) and are then divided by du: it is built from the
+// differences of f's operands by identities exact for real numbers,
+//   d(a + b) = da + db,  d(a * b) = da * b.u + a * db (also dot, cross),
+//   d(a / b) = (da - f db) / b.u,  d sin a = 2 cos(a + da/2) sin(da/2),
+//   d cos a = -2 sin(a + da/2) sin(da/2),  d length a = da . (a.u + a) / (|a.u| + |a|),
+//   d normalize a = (da - f d|a|) / |a.u|,  casts, components and triples of the
+//   differences, transforms between named spaces (affine) of them as vectors,
+// down to the inputs, where d(global) = `sub (stream.u %G), %G`, which the emitter
+// turns into the host's difference of the global when the host gives one
+// (slrt/abi.h delta_du / delta_dv; the sampler's comes from the surfaces' exact
+// sum-to-product identity, sampler/Surface.h differenceFactor). Anything else (an
+// op with regions, any other builtin, noise) is f.u - f. Point builds keep f.u - f
+// (the reference values, bit for bit as before). Sound: each identity holds for the
+// reals each enclosure contains, and every value keeps its own stream.
+//
 // Requires: details computed; inlined; runs before loop- and if-conversion (which
 //   then convert the streams' loops and ifs like any other).
 // Preserves: the main stream's values (the original ops stay; derivative calls are
@@ -39,7 +56,8 @@
 //      left the loop (a SIMD renderer's inactive point). An in-place `if` passes its streams through the branch the
 //      main stream takes (see "Not conservative" below).
 //   4. A derivative builtin call is replaced by its formula; its result is the same
-//      in all streams (second differences are taken as zero).
+//      in all streams (second differences are taken as zero). In IA and AA builds
+//      the steps f.u - f of the formulas are the differences below.
 // Why sound (in RenderMan's sense): each shifted stream evaluates exactly the ops the
 //   main stream evaluates, on the shifted inputs, so f.u is f at (u+du, v) for every
 //   marked f; the analysis guarantees every varying input of a marked value is marked

@@ -8,9 +8,11 @@
 //   1. fills the displacement's state as it would a surface's: the globals, and,
 //      when the displacement's descriptor has needs_derivs, its at_du / at_dv
 //      (the globals at the shifted points for deriv_mode 0, their partial
-//      derivatives for deriv_mode 1) -- so calculatenormal(P) in the displacement
-//      takes the divided differences (or derivatives) of the displaced P it
-//      computes itself; no lights (RSL gives displacement shaders none);
+//      derivatives for deriv_mode 1), and for dd the host's differences of the
+//      globals (delta_du, delta_dv: RangeShader.h) -- so calculatenormal(P) in the
+//      displacement takes the divided differences (or derivatives) of the
+//      displaced P it computes itself; no lights (RSL gives displacement shaders
+//      none);
 //   2. calls its entry point on a private copy of its parameter block;
 //   3. takes back what it wrote of P and N: N always; P only under
 //      DisplacementMode::Geometry (the surface moves: Ps = P and I = P - E follow

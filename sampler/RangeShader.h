@@ -122,7 +122,7 @@ public:
     typename Types::State St;
     std::memset(&St, 0, sizeof(St));
     St.g = shadedGlobals(S.Main, C, Du, Dv, DispCapHits);
-    typename Types::Globals AtDu, AtDv;
+    typename Types::Globals AtDu, AtDv, DeltaU, DeltaV;
     if (AD) {
       AtDu = derivativeGlobals(SD->DU);
       AtDv = derivativeGlobals(SD->DV);
@@ -131,8 +131,9 @@ public:
     } else if (Derivs) {
       // Displaced there too when the surface reads what the displacement changes
       // (displacementError refuses the same under -deriv=ad).
-      if (Sc.Displace && Sc.Displace->Range &&
-          readsShiftedDisplaced(*Sc.Displace, *Sc.Displace->Range, D)) {
+      bool Displaced = Sc.Displace && Sc.Displace->Range &&
+                       readsShiftedDisplaced(*Sc.Displace, *Sc.Displace->Range, D);
+      if (Displaced) {
         AtDu = shadedGlobals(*S.AtUPlusDu, shifted(C, Du, 0), Du, Dv, DispCapHits);
         AtDv = shadedGlobals(*S.AtVPlusDv, shifted(C, 0, Dv), Du, Dv, DispCapHits);
       } else {
@@ -141,6 +142,11 @@ public:
       }
       St.at_du = &AtDu;
       St.at_dv = &AtDv;
+      // The globals' differences over the steps, for the shader's divided
+      // differences of globals (slrt/abi.h delta_du, delta_dv): the undisplaced
+      // surface's, so not under a displacement the surface differences.
+      if (!Displaced)
+        fillDeltas(D, C, Du, Dv, St, DeltaU, DeltaV);
     }
     // Built-in and compiled lights (at the displaced P); lights of undecided
     // admission make several evaluations whose ranges are joined
@@ -221,7 +227,7 @@ private:
     typename Types::State St;
     std::memset(&St, 0, sizeof(St));
     St.g = R;
-    typename Types::Globals AtDu, AtDv;
+    typename Types::Globals AtDu, AtDv, DeltaU, DeltaV;
     if (D.needs_derivs) {
       if (D.deriv_mode == 1) {
         SurfaceDerivatives<A> SD = evaluateDerivatives<A>(Sc.Surf, Cc, Du, Dv);
@@ -230,6 +236,7 @@ private:
       } else {
         AtDu = globals(evaluateSurface<A>(Sc.Surf, shifted(Cc, Du, 0), Du, Dv));
         AtDv = globals(evaluateSurface<A>(Sc.Surf, shifted(Cc, 0, Dv), Du, Dv));
+        fillDeltas(D, Cc, Du, Dv, St, DeltaU, DeltaV); // of the undisplaced surface
       }
       St.at_du = &AtDu;
       St.at_dv = &AtDv;
@@ -248,6 +255,29 @@ private:
       R.I = triple(incidentVector<A>(Sc, vec(R.P)));
     }
     return R;
+  }
+
+  /// St.delta_du / delta_dv: the globals' differences G(u + du) - G(u) and
+  /// G(v + dv) - G(v) over cell \p C (evaluateDeltas, Surface.h), in the fields
+  /// derivativeGlobals fills (I and Ps share P's, the constants' are 0). Left NULL
+  /// when the surface has none or the shader differences no geometric global.
+  void fillDeltas(const slrt_shader_desc &D, const Cell &C, double Du, double Dv,
+                  typename Types::State &St, typename Types::Globals &DeltaU,
+                  typename Types::Globals &DeltaV) const {
+    // Only for a shader that differences geometry: the steps of s, t, u, v (affine
+    // in e_u, e_v) are as tight from the streams, and the derivatives cost.
+    constexpr unsigned long Geometric =
+        (1ul << SLRT_G_P) | (1ul << SLRT_G_N) | (1ul << SLRT_G_Ng) | (1ul << SLRT_G_I) |
+        (1ul << SLRT_G_Ps) | (1ul << SLRT_G_dPdu) | (1ul << SLRT_G_dPdv);
+    if (!(D.globals_shifted & Geometric))
+      return;
+    std::optional<SurfaceDeltas<A>> SD = evaluateDeltas<A>(Sc.Surf, C, Du, Dv);
+    if (!SD)
+      return;
+    DeltaU = derivativeGlobals(SD->DU);
+    DeltaV = derivativeGlobals(SD->DV);
+    St.delta_du = &DeltaU;
+    St.delta_dv = &DeltaV;
   }
 
   /// -deriv=ad: the partial derivatives of the globals over the cell (one part of

@@ -120,6 +120,28 @@ SurfaceConstants surfaceConstants(const Surface &S) {
   return K;
 }
 
+} // namespace detail
+
+std::optional<ConstRange> differenceFactor(const Surface &S, bool InU, double H) {
+  bool Angle = InU ? S.Kind != SurfaceKind::Plane
+                   : (S.Kind == SurfaceKind::Sphere || S.Kind == SurfaceKind::Torus);
+  if (!Angle)
+    return ConstRange::exact(H);
+  detail::SurfaceConstants K = detail::surfaceConstants(S);
+  const ConstRange &Scale = InU ? K.ThetaScale : K.PhiScale;
+  slrt_interval A = slrt_ia_make(Scale.Lo, Scale.Hi);
+  if (A.lo <= 0 && A.hi >= 0)
+    return std::nullopt;
+  // 2 sin(a H / 2) / a over a in A, in rigorous interval arithmetic.
+  slrt_interval X = slrt_ia_mul(A, slrt_ia_point(H / 2));
+  slrt_interval F = slrt_ia_div(slrt_ia_mul(slrt_ia_point(2.0), slrt_ia_sin(X)), A);
+  if (!(F.lo <= F.hi) || !std::isfinite(F.lo) || !std::isfinite(F.hi))
+    return std::nullopt;
+  return ConstRange{F.lo, 0.5 * (F.lo + F.hi), F.hi};
+}
+
+namespace detail {
+
 bool isIdentity(const slrt_mat4 &M) {
   for (int I = 0; I < 4; ++I)
     for (int J = 0; J < 4; ++J)

@@ -114,54 +114,76 @@ SurfaceGlobals<A> evaluateSurface(const Surface &S, const Cell &C, double Du, do
 /// A on the same inputs); in point mode it is the derivative at the point, up to
 /// the rounding of the doubles. DualArith<A> is itself an arithmetic policy, so the
 /// surface formulas are differentiated without being written again.
-template <class A> struct DualArith {
+///
+/// \p Parts chooses the derivatives computed: bit 0 d/du, bit 1 d/dv (default
+/// both); a part not chosen is left unset and must not be read (the host's
+/// differences of the globals need one direction at a time: evaluateDeltas).
+template <class A, unsigned Parts = 3> struct DualArith {
   using B = typename A::Real;
   struct Real {
     B V, Du, Dv;
   };
   static constexpr const char *Name = A::Name;
+  static constexpr bool WithU = Parts & 1, WithV = Parts & 2;
+  /// {V, f(Du fields...), f(Dv fields...)} for the chosen parts.
+  template <class F> static Real make(B V, F &&Part) {
+    Real R;
+    R.V = V;
+    if constexpr (WithU)
+      R.Du = Part(&Real::Du);
+    if constexpr (WithV)
+      R.Dv = Part(&Real::Dv);
+    return R;
+  }
+  using Field = B Real::*;
   static Real constant(double C) {
-    return {A::constant(C), A::constant(0.0), A::constant(0.0)};
+    return make(A::constant(C), [](Field) { return A::constant(0.0); });
   }
   static Real input(double C, double H, int Slot) {
-    return {A::input(C, H, Slot), A::constant(Slot == 0 ? 1.0 : 0.0),
-            A::constant(Slot == 1 ? 1.0 : 0.0)};
+    return make(A::input(C, H, Slot), [&](Field F) {
+      return A::constant(Slot == (F == &Real::Du ? 0 : 1) ? 1.0 : 0.0);
+    });
   }
   static Real add(const Real &X, const Real &Y) {
-    return {A::add(X.V, Y.V), A::add(X.Du, Y.Du), A::add(X.Dv, Y.Dv)};
+    return make(A::add(X.V, Y.V), [&](Field F) { return A::add(X.*F, Y.*F); });
   }
   static Real sub(const Real &X, const Real &Y) {
-    return {A::sub(X.V, Y.V), A::sub(X.Du, Y.Du), A::sub(X.Dv, Y.Dv)};
+    return make(A::sub(X.V, Y.V), [&](Field F) { return A::sub(X.*F, Y.*F); });
   }
   static Real mul(const Real &X, const Real &Y) {
-    return {A::mul(X.V, Y.V), A::add(A::mul(X.Du, Y.V), A::mul(X.V, Y.Du)),
-            A::add(A::mul(X.Dv, Y.V), A::mul(X.V, Y.Dv))};
+    return make(A::mul(X.V, Y.V), [&](Field F) {
+      return A::add(A::mul(X.*F, Y.V), A::mul(X.V, Y.*F));
+    });
   }
-  static Real neg(const Real &X) { return {A::neg(X.V), A::neg(X.Du), A::neg(X.Dv)}; }
+  static Real neg(const Real &X) {
+    return make(A::neg(X.V), [&](Field F) { return A::neg(X.*F); });
+  }
   static Real scale(const Real &X, double K) {
-    return {A::scale(X.V, K), A::scale(X.Du, K), A::scale(X.Dv, K)};
+    return make(A::scale(X.V, K), [&](Field F) { return A::scale(X.*F, K); });
   }
-  static Real addc(const Real &X, double K) { return {A::addc(X.V, K), X.Du, X.Dv}; }
+  static Real addc(const Real &X, double K) {
+    return make(A::addc(X.V, K), [&](Field F) { return X.*F; });
+  }
   static Real sin(const Real &X) { // (sin x)' = cos x x'
     B C = A::cos(X.V);
-    return {A::sin(X.V), A::mul(C, X.Du), A::mul(C, X.Dv)};
+    return make(A::sin(X.V), [&](Field F) { return A::mul(C, X.*F); });
   }
   static Real cos(const Real &X) { // (cos x)' = -sin x x'
     B S = A::neg(A::sin(X.V));
-    return {A::cos(X.V), A::mul(S, X.Du), A::mul(S, X.Dv)};
+    return make(A::cos(X.V), [&](Field F) { return A::mul(S, X.*F); });
   }
   static Real sqrt(const Real &X) { // (sqrt x)' = x' / (2 sqrt x)
     B Y = A::sqrt(X.V);
     B H = A::recip(A::scale(Y, 2.0));
-    return {Y, A::mul(X.Du, H), A::mul(X.Dv, H)};
+    return make(Y, [&](Field F) { return A::mul(X.*F, H); });
   }
   static Real recip(const Real &X) { // (1/x)' = -x' / x^2
     B R = A::recip(X.V);
     B M = A::neg(A::mul(R, R));
-    return {R, A::mul(X.Du, M), A::mul(X.Dv, M)};
+    return make(R, [&](Field F) { return A::mul(X.*F, M); });
   }
   static Real scaleRange(const Real &X, const ConstRange &K) {
-    return {A::scaleRange(X.V, K), A::scaleRange(X.Du, K), A::scaleRange(X.Dv, K)};
+    return make(A::scaleRange(X.V, K), [&](Field F) { return A::scaleRange(X.*F, K); });
   }
   static slrt_interval range(const Real &X) { return A::range(X.V); }
   static void beginSample() { A::beginSample(); }
@@ -177,6 +199,29 @@ template <class A> struct SurfaceDerivatives {
 template <class A>
 SurfaceDerivatives<A> evaluateDerivatives(const Surface &S, const Cell &C, double Du,
                                           double Dv);
+
+/// The exact step factor of the geometric globals (P, N, Ng, dPdu, dPdv) along u
+/// (\p InU) or v over a step \p H, enclosed: every component of them is
+/// A cos(a x + b) + B sin(a x + b) + C in the parameter x (A, B, C independent of
+/// x: the angle theta along u, phi along v of the sphere and torus), or affine in x
+/// (the cylinder's v, the plane), so
+///   G(x + H) - G(x) = K dG/dx (x + H / 2),   K = 2 sin(a H / 2) / a or K = H
+/// (the sum-to-product identities). The host's range build of the globals'
+/// differences (delta_du, delta_dv of slrt/abi.h) rests on it. None when the
+/// angle scale's enclosure reaches 0.
+std::optional<ConstRange> differenceFactor(const Surface &S, bool InU, double H);
+
+/// The globals' differences over the steps: DU = G(u + du, v) - G(u, v), DV =
+/// G(u, v + dv) - G(u, v) over the cell (the fields of SurfaceGlobals; Du, Dv 0),
+/// as differenceFactor times the derivative at the cell shifted by half a step,
+/// and s, t, u, v's exact steps. Each encloses the difference at every point of
+/// the cell, jointly with evaluateSurface's values (the same e_u, e_v).
+template <class A> struct SurfaceDeltas {
+  SurfaceGlobals<A> DU, DV;
+};
+template <class A>
+std::optional<SurfaceDeltas<A>> evaluateDeltas(const Surface &S, const Cell &C, double Du,
+                                               double Dv);
 
 /// The main stream and the shifted streams \p Needs asks for; the shifted cells are
 /// (U0 + Du, V0) and (U0, V0 + Dv) with the same noise symbols e_u, e_v.

@@ -173,19 +173,41 @@ SurfaceStreams<A> evaluateStreams(const Surface &S, const Cell &C, double Du, do
 }
 
 namespace detail {
+/// K times the geometric fields of \p D, and the exact steps of s, t, u, v.
 template <class A>
-Vec3T<A> part(const Vec3T<DualArith<A>> &W, typename A::Real DualArith<A>::Real::*F) {
+SurfaceGlobals<A> stepOf(const SurfaceGlobals<A> &D, const ConstRange &K, double StepU,
+                         double StepV) {
+  auto Scaled = [&](const Vec3T<A> &V) -> Vec3T<A> {
+    return {A::scaleRange(V.X, K), A::scaleRange(V.Y, K), A::scaleRange(V.Z, K)};
+  };
+  SurfaceGlobals<A> R;
+  R.P = Scaled(D.P);
+  R.N = Scaled(D.N);
+  R.Ng = Scaled(D.Ng);
+  R.dPdu = Scaled(D.dPdu);
+  R.dPdv = Scaled(D.dPdv);
+  R.S = R.U = A::constant(StepU);
+  R.T = R.V = A::constant(StepV);
+  R.Du = R.Dv = 0.0;
+  return R;
+}
+} // namespace detail
+
+namespace detail {
+template <class A, unsigned Parts>
+Vec3T<A> part(const Vec3T<DualArith<A, Parts>> &W,
+              typename A::Real DualArith<A, Parts>::Real::*F) {
   return {W.X.*F, W.Y.*F, W.Z.*F};
 }
-template <class A>
-SurfaceGlobals<A> part(const SurfaceGlobals<DualArith<A>> &G,
-                       typename A::Real DualArith<A>::Real::*F, bool Value) {
+template <class A, unsigned Parts>
+SurfaceGlobals<A> part(const SurfaceGlobals<DualArith<A, Parts>> &G,
+                       typename A::Real DualArith<A, Parts>::Real::*F, bool Value) {
   SurfaceGlobals<A> R;
-  R.P = part<A>(G.P, F);
-  R.N = part<A>(G.N, F);
-  R.Ng = part<A>(G.Ng, F);
-  R.dPdu = part<A>(G.dPdu, F);
-  R.dPdv = part<A>(G.dPdv, F);
+  R.P = part<A, Parts>(G.P, F);
+  R.N = part<A, Parts>(G.N, F);
+  R.Ng = part<A, Parts>(G.Ng, F);
+  R.dPdu = part<A, Parts>(G.dPdu, F);
+  R.dPdv = part<A, Parts>(G.dPdv, F);
   R.S = G.S.*F;
   R.T = G.T.*F;
   R.U = G.U.*F;
@@ -201,8 +223,33 @@ SurfaceDerivatives<A> evaluateDerivatives(const Surface &S, const Cell &C, doubl
                                           double Dv) {
   using Real = typename DualArith<A>::Real;
   SurfaceGlobals<DualArith<A>> G = evaluateSurface<DualArith<A>>(S, C, Du, Dv);
-  return {detail::part<A>(G, &Real::V, true), detail::part<A>(G, &Real::Du, false),
-          detail::part<A>(G, &Real::Dv, false)};
+  return {detail::part<A, 3>(G, &Real::V, true), detail::part<A, 3>(G, &Real::Du, false),
+          detail::part<A, 3>(G, &Real::Dv, false)};
+}
+
+namespace detail {
+/// d/du (InU) or d/dv of the globals over \p C alone (one part of the dual).
+template <class A, bool InU>
+SurfaceGlobals<A> oneDerivative(const Surface &S, const Cell &C, double Du, double Dv) {
+  using Dual = DualArith<A, InU ? 1u : 2u>;
+  SurfaceGlobals<Dual> G = evaluateSurface<Dual>(S, C, Du, Dv);
+  return part<A, InU ? 1u : 2u>(G, InU ? &Dual::Real::Du : &Dual::Real::Dv, false);
+}
+} // namespace detail
+
+template <class A>
+std::optional<SurfaceDeltas<A>> evaluateDeltas(const Surface &S, const Cell &C, double Du,
+                                               double Dv) {
+  std::optional<ConstRange> KU = differenceFactor(S, true, Du);
+  std::optional<ConstRange> KV = differenceFactor(S, false, Dv);
+  if (!KU || !KV)
+    return std::nullopt;
+  Cell HalfU{C.U0, C.V0, C.HU, C.HV, C.OffU + Du / 2, C.OffV};
+  Cell HalfV{C.U0, C.V0, C.HU, C.HV, C.OffU, C.OffV + Dv / 2};
+  SurfaceDeltas<A> R;
+  R.DU = detail::stepOf<A>(detail::oneDerivative<A, true>(S, HalfU, Du, Dv), *KU, Du, 0.0);
+  R.DV = detail::stepOf<A>(detail::oneDerivative<A, false>(S, HalfV, Du, Dv), *KV, 0.0, Dv);
+  return R;
 }
 
 } // namespace slc::sampler

@@ -47,7 +47,7 @@ extern "C" {
 #endif
 
 /** Version of this interface; bumped on every incompatible change. */
-#define SLRT_ABI_VERSION 4
+#define SLRT_ABI_VERSION 5
 
 /** The RSL shader kinds. */
 typedef enum slrt_shader_kind {
@@ -279,6 +279,13 @@ int slrt_solar_admit(slrt_vec3 axis, double angle, slrt_vec3 *L);
        (1 surely admitted, 0 surely not, else undecided), or-ed over the statements \
        by the emitted code; the host sets it to 0 before eval_range. */              \
     T light_admit;                                                                      \
+    /* dd builds (deriv_mode 0), optional: the differences G(u + du, v) - G(u, v) and  \
+       G(u, v + dv) - G(u, v) of the globals in the same fields (du, dv, ncomps, time, \
+       dtime unused), enclosed jointly with g. The emitted code takes a global's     \
+       divided-difference step from them instead of subtracting g from at_du (whose \
+       independent error radii add in bounded AA). NULL: not given.                 \
+       Version 5. */                                                                 \
+    const PFX##globals *delta_du, *delta_dv;                                          \
   } PFX##state;                                                                           \
   /** Blend of triples by one weight (each component as PFX##blend). */                  \
   T3 PFX##v3_blend(T w, T3 a, T3 b);                                                      \

@@ -4,7 +4,7 @@
 slc_add_unittest(sampler_tests
   SOURCES SurfaceTest.cpp SceneTest.cpp SamplerTest.cpp OutputTest.cpp
           ShaderLoaderTest.cpp RangeLightTest.cpp RandomLightTest.cpp
-          BakeConsistencyTest.cpp DisplacementTest.cpp
+          BakeConsistencyTest.cpp DisplacementTest.cpp DifferenceTest.cpp
   LIBS slcSampler)
 # The loader tests build the hand-written ABI shaders of the slsample lit tests.
 target_compile_definitions(sampler_tests PRIVATE

@@ -20,6 +20,8 @@
 //
 //===----------------------------------------------------------------------===//
 
+#include "SoundnessTally.h"
+
 #include "sampler/Soundness.h"
 
 #include "llvm/Support/FileSystem.h"
@@ -170,7 +172,7 @@ TEST(RandomLights, PointValuesInsideRanges) {
     SurfacePaths.push_back(writeFile(Dir, "surface" + std::to_string(I), Surfaces[I]));
   std::mt19937_64 Rng(20);
   std::uniform_real_distribution<double> U(0, 1);
-  uint64_t Checks = 0, Values = 0, Violations = 0, NaNs = 0, Cells = 0, Unbounded = 0;
+  test::SoundnessTally Tally;
   unsigned PerConfig[std::size(Configs)] = {};
   for (unsigned I = 0; I < NumLights; ++I) {
     std::string Name = "rlight" + std::to_string(I);
@@ -197,35 +199,17 @@ TEST(RandomLights, PointValuesInsideRanges) {
       auto R = checkLitSoundness(SurfacePaths[Surface], C.Mode, Sc,
                                  {{LightPath, {}}}, Base, Opts);
       ASSERT_TRUE(bool(R)) << llvm::toString(R.takeError()) << "\n" << Text;
-      ++Checks;
-      Cells += R->Cells;
-      Values += R->PointValues;
-      Violations += R->Violations;
-      NaNs += R->NaNPointValues;
-      Unbounded += R->UnboundedCells;
-      std::printf("%-8s surface%u%s %-2s %-7s K%d %s: %llu values, %llu violations, %llu NaN, "
-                  "%llu unbounded cells, mean Ci width %.3g\n",
-                  Name.c_str(), Surface, WithBuiltin ? "+point" : "      ", C.Mode,
-                  *C.Policy ? C.Policy : "-", C.Symbols ? C.Symbols : 4, C.Deriv,
-                  (unsigned long long)R->PointValues, (unsigned long long)R->Violations,
-                  (unsigned long long)R->NaNPointValues,
-                  (unsigned long long)R->UnboundedCells, R->MeanCiWidth);
-      for (const std::string &E : R->Examples)
-        std::printf("  violation: %s\n", E.c_str());
+      char Label[128];
+      std::snprintf(Label, sizeof Label, "%-8s surface%u%s %-2s %-7s K%d %s", Name.c_str(),
+                    Surface, WithBuiltin ? "+point" : "      ", C.Mode,
+                    *C.Policy ? C.Policy : "-", C.Symbols ? C.Symbols : 4, C.Deriv);
+      Tally.add(*R, Label);
       EXPECT_EQ(R->Violations, 0u) << Text;
     }
   }
-  std::printf("random lights: %u lights, %llu checks, %llu cells, %llu point values, "
-              "%llu violations, %llu NaN point values, %llu unbounded cells\n",
-              NumLights, (unsigned long long)Checks, (unsigned long long)Cells,
-              (unsigned long long)Values, (unsigned long long)Violations,
-              (unsigned long long)NaNs, (unsigned long long)Unbounded);
   for (unsigned N : PerConfig)
     EXPECT_EQ(N, 2 * NumLights / std::size(Configs));
-  EXPECT_EQ(Violations, 0u);
-  // Not vacuous: most values are numbers and most cells bounded.
-  EXPECT_LT(NaNs, Values / 4);
-  EXPECT_LT(Unbounded, Cells / 2);
+  Tally.finish("random lights (" + std::to_string(NumLights) + " lights)");
 }
 
 } // namespace
