@@ -235,7 +235,9 @@ int slrt_solar_admit(slrt_vec3 axis, double angle, slrt_vec3 *L);
  *               must be single points too: RSL's ambient() is uniform);
  *   P##state    the globals, the shifted globals at_du / at_dv (required when
  *               needs_derivs; in AA with the same noise symbols e_u = slot 0,
- *               e_v = slot 1 as g), the lights, the named spaces, the clipping
+ *               e_v = slot 1 as g), optionally the globals' differences over the
+ *               steps delta_du / delta_dv (dd; NULL: not given), the lights, the
+ *               named spaces, the clipping
  *               planes, and loop_cap_hits, which capped range loops increment;
  *               light shaders also write light_admit, the admission weight of
  *               their illuminate / solar (the host reads it to tell a light that
