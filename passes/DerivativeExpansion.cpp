@@ -348,12 +348,15 @@ private:
     if (auto It = Deltas.find(Key); It != Deltas.end())
       return It->second;
     Value *D = deltaRule(B, X, S);
-    if (!D) {
+    if (D) {
+      ++Steps.Rules;
+    } else {
       D = B.sub(streamOf(X, S), X);
       // Loose unless it is a global's (the host's difference) or a parameter's.
       Op *Def = X->owner();
       if (Def && Def->code() != OpCode::Global)
         Loose.insert(D);
+      ++(Def && Def->code() == OpCode::Global ? Steps.Globals : Steps.Streams);
     }
     Deltas[Key] = D;
     return D;
@@ -567,6 +570,12 @@ private:
   std::map<std::tuple<Value *, bool, Region *>, Value *> Deltas;
   std::set<Value *> Loose;
   bool Changed = false;
+
+public:
+  /// What the differences were built from (-deriv-stats).
+  struct StepCounts {
+    unsigned Rules = 0, Globals = 0, Streams = 0;
+  } Steps;
 };
 
 } // namespace
@@ -593,10 +602,16 @@ bool expandDerivatives(Module &M, const PassOptions &Opts) {
   if (M.config().ad())
     return expandDerivativesAD(M, Opts);
   bool Changed = false;
-  for (auto &F : M.funcs())
-    Changed |= FuncExpander(*F, analyzeDerivatives(*F, Opts.ForceDerivs),
-                            M.config().Mode != ArithMode::Point)
-                   .run();
+  bool Differences = M.config().Mode != ArithMode::Point;
+  for (auto &F : M.funcs()) {
+    FuncExpander E(*F, analyzeDerivatives(*F, Opts.ForceDerivs), Differences);
+    Changed |= E.run();
+    if (Opts.PrintDerivStats && Differences)
+      Opts.report() << "deriv-stats @" << F->name() << ": dd steps: " << E.Steps.Rules
+                    << " by difference rules, " << E.Steps.Globals
+                    << " of globals (the host's differences when given), "
+                    << E.Steps.Streams << " as the streams' difference\n";
+  }
   return Changed;
 }
 

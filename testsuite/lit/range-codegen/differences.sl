@@ -9,6 +9,8 @@
 // RUN: %slc --mode=point -emit-ir %s | FileCheck %s --check-prefix=POINT
 // RUN: %slc --mode=aa %s -o - | FileCheck %s --check-prefix=C
 // RUN: %slc --mode=point %s -o - | FileCheck %s --check-prefix=CPOINT
+// RUN: %slc --mode=aa -deriv-stats %s -o /dev/null 2>&1 | FileCheck %s --check-prefix=STATS
+// RUN: %slc --mode=point -deriv-stats %s -o /dev/null 2>&1 | FileCheck %s --check-prefix=NOSTATS
 surface differences()
 {
     float h = sin(s * 10);
@@ -31,3 +33,5 @@ surface differences()
 // C-DAG: (st->delta_du ? st->delta_du->N : slrt_aa3_sub(
 // C-DAG: (st->delta_du ? st->delta_du->P : slrt_aa3_sub(
 // CPOINT-NOT: delta_du
+// STATS: deriv-stats @differences: dd steps: {{[1-9][0-9]*}} by difference rules, 3 of globals (the host's differences when given), 0 as the streams' difference
+// NOSTATS-NOT: dd steps
