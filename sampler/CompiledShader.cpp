@@ -18,6 +18,14 @@ namespace slc::sampler {
 static slrt_vec3 v3(const Vec3T<PointArith> &V) { return {V.X, V.Y, V.Z}; }
 static slrt_vec3 v3(const glm::dvec3 &V) { return {V.x, V.y, V.z}; }
 
+/// The named spaces and the clipping depths of depth() (near 0.1, far 1000).
+static void setSpaces(slrt_point_state &St, const std::vector<slrt_space> &Spaces) {
+  St.spaces = Spaces.data();
+  St.num_spaces = int(Spaces.size());
+  St.near_clip = 0.1;
+  St.far_clip = 1000.0;
+}
+
 /// A per-thread copy of a parameter block's bytes (string pointers keep pointing
 /// into the original block, which owns them).
 static void *privateCopy(const ParamBlock &Params) {
@@ -136,11 +144,8 @@ slrt_point_globals PointCompiledShader::shadedGlobalsAt(double U, double V, doub
   fillDerivativeGlobals(
       D, Sc.Surf, U, V, Du, Dv,
       [&](double SU, double SV) { return globalsAt(SU, SV, Du, Dv); }, St, AtDu, AtDv);
-  St.spaces = AbiSpaces.data();
-  St.num_spaces = int(AbiSpaces.size());
-  St.near_clip = 0.1;
-  St.far_clip = 1000.0;
-  D.eval(&St, displacementParamsCopy(*B.Params));
+  setSpaces(St, AbiSpaces);
+  D.eval(&St, displacementParamsCopy(B.Params));
   unsigned long Changed = Disp.changedGlobals(D);
   if (Changed & (1ul << SLRT_G_N))
     G.N = St.g.N;
@@ -175,10 +180,7 @@ PointOutputs PointCompiledShader::shadeOutputs(double U, double V, double Du,
     pointLightsAt(Sc, U, V, Du, Dv, St.g.P, lightExtrasOf(D), Lights);
   St.lights.lights = Lights.data();
   St.lights.count = int(Lights.size());
-  St.spaces = AbiSpaces.data();
-  St.num_spaces = int(AbiSpaces.size());
-  St.near_clip = 0.1;
-  St.far_clip = 1000.0;
+  setSpaces(St, AbiSpaces);
   D.eval(&St, privateCopy(Params));
   return {{St.g.Ci.x, St.g.Ci.y, St.g.Ci.z}, {St.g.Oi.x, St.g.Oi.y, St.g.Oi.z}};
 }
@@ -227,10 +229,7 @@ bool PointCompiledLight::shadePoint(const LightPoint &P, slrt_light_sample &Out)
   St.g.E = v3(Eye);
   St.g.alpha = 1.0;
   St.g.ncomps = 3.0;
-  St.spaces = AbiSpaces.data();
-  St.num_spaces = int(AbiSpaces.size());
-  St.near_clip = 0.1;
-  St.far_clip = 1000.0;
+  setSpaces(St, AbiSpaces);
   bool Directional = (D.globals_written >> SLRT_G_L) & 1u;
   // illuminate / solar write L only when they admit the point: a NaN left in L
   // means no statement did, and the light does not reach the point.

@@ -45,23 +45,13 @@ bool readsShiftedDisplaced(const Displacement &Disp, const DisplacementBuild &Bu
 static llvm::Expected<DisplacementBuild>
 loadBuild(const std::string &Path, const std::vector<std::string> &Assignments,
           const LoaderOptions &Opts) {
-  auto M = ShaderModule::load(Path, Opts);
-  if (!M)
-    return M.takeError();
-  const slrt_shader_desc &D = (*M)->desc();
-  if (D.kind != SLRT_DISPLACEMENT)
-    return error("'" + Path + "' is not a displacement shader");
-  if (D.mode != SLRT_MODE_POINT && !D.eval_range)
-    return error("displacement shader '" + Path + "' (" + (*M)->objectPath() +
+  auto B = loadShaderBuild(Path, Assignments, Opts, SLRT_DISPLACEMENT, "displacement");
+  if (!B)
+    return B.takeError();
+  if (B->desc().mode != SLRT_MODE_POINT && !B->desc().eval_range)
+    return error("displacement shader '" + Path + "' (" + B->Module->objectPath() +
                  ") has no range entry point (eval_range)");
-  auto P = std::make_shared<ParamBlock>((*M)->defaultParams());
-  for (const std::string &A : Assignments)
-    if (llvm::Error E = (*M)->setParamAssignment(*P, A))
-      return std::move(E);
-  DisplacementBuild B;
-  B.Module = std::shared_ptr<const ShaderModule>(std::move(*M));
-  B.Params = std::move(P);
-  return B;
+  return std::move(*B);
 }
 
 llvm::Expected<std::shared_ptr<const Displacement>>

@@ -68,11 +68,7 @@ enum class DisplacementMode {
 llvm::Expected<DisplacementMode> parseDisplacementMode(llvm::StringRef Text);
 
 /// One build of a displacement shader with its parameters.
-struct DisplacementBuild {
-  std::shared_ptr<const ShaderModule> Module;
-  std::shared_ptr<const ParamBlock> Params;
-  const slrt_shader_desc &desc() const { return Module->desc(); }
-};
+using DisplacementBuild = ShaderBuild;
 
 /// A displacement shader of a scene (Scene::Displace): its point build (point
 /// runs, and the point side of the soundness checks) and its build in the range

@@ -51,23 +51,6 @@ LoaderOptions rangeLightLoaderOptions(const LoaderOptions &Base,
   return L;
 }
 
-/// Loads one build of a light shader with its parameters.
-static llvm::Expected<std::pair<std::shared_ptr<const ShaderModule>, ParamBlock>>
-loadLightBuild(const std::string &Path, const std::vector<std::string> &Assignments,
-               const LoaderOptions &Opts) {
-  auto M = ShaderModule::load(Path, Opts);
-  if (!M)
-    return M.takeError();
-  if ((*M)->desc().kind != SLRT_LIGHT)
-    return error("'" + Path + "' is not a light shader");
-  ParamBlock P = (*M)->defaultParams();
-  for (const std::string &A : Assignments)
-    if (llvm::Error E = (*M)->setParamAssignment(P, A))
-      return std::move(E);
-  std::shared_ptr<const ShaderModule> Shared(std::move(*M));
-  return std::make_pair(std::move(Shared), std::move(P));
-}
-
 llvm::Expected<LightSpec> loadCompiledLight(const std::string &Path,
                                             const std::vector<std::string> &Assignments,
                                             const LoaderOptions &Base, const Scene &Sc,
@@ -78,10 +61,10 @@ llvm::Expected<LightSpec> loadCompiledLight(const std::string &Path,
   if (!RangeSurface || AlsoPoint) {
     LoaderOptions PO = Base;
     PO.Mode = "point";
-    auto B = loadLightBuild(Path, Assignments, PO);
+    auto B = loadShaderBuild(Path, Assignments, PO, SLRT_LIGHT, "light");
     if (!B)
       return B.takeError();
-    L.Shader = std::make_shared<PointCompiledLight>(B->first, std::move(B->second), Sc);
+    L.Shader = std::make_shared<PointCompiledLight>(B->Module, std::move(B->Params), Sc);
   }
   if (RangeSurface) {
     std::string Arith = RangeLight::arithNameOf(*RangeSurface);
@@ -89,10 +72,11 @@ llvm::Expected<LightSpec> loadCompiledLight(const std::string &Path,
       return error("light shader '" + Path + "' cannot be used in " + Arith +
                    " (the surface's arithmetic): " + llvm::toString(std::move(E)));
     };
-    auto B = loadLightBuild(Path, Assignments, rangeLightLoaderOptions(Base, *RangeSurface));
+    auto B = loadShaderBuild(Path, Assignments, rangeLightLoaderOptions(Base, *RangeSurface),
+                             SLRT_LIGHT, "light");
     if (!B)
       return Fail(B.takeError());
-    auto R = RangeLight::create(B->first, std::move(B->second));
+    auto R = RangeLight::create(B->Module, std::move(B->Params));
     if (!R)
       return Fail(R.takeError());
     if ((*R)->arithName() != Arith)

@@ -155,10 +155,7 @@ public:
     if (D.uses_lighting)
       Lights = gatherCellLights<A, Types>(Sc, C, Du, Dv, vec(St.g.P), AbiSpaces,
                                           lightExtrasOf(D));
-    St.spaces = AbiSpaces.data();
-    St.num_spaces = int(AbiSpaces.size());
-    St.near_clip = 0.1;
-    St.far_clip = 1000.0;
+    setSpaces(St);
     unsigned long CapHits = 0;
     RangeOutputs R = evalOverLights<A, Types, RangeOutputs>(St, Lights, Eval, Params,
                                                             CapHits);
@@ -179,6 +176,13 @@ private:
     return triple(Vec3T<A>::constant(V.x, V.y, V.z));
   }
   static Vec3T<A> vec(const Triple &T) { return {T.x, T.y, T.z}; }
+  /// The named spaces and the clipping depths of depth() (near 0.1, far 1000).
+  void setSpaces(typename Types::State &St) const {
+    St.spaces = AbiSpaces.data();
+    St.num_spaces = int(AbiSpaces.size());
+    St.near_clip = 0.1;
+    St.far_clip = 1000.0;
+  }
   static Cell shifted(const Cell &C, double DU, double DV) {
     return {C.U0, C.V0, C.HU, C.HV, C.OffU + DU, C.OffV + DV};
   }
@@ -241,11 +245,8 @@ private:
       St.at_du = &AtDu;
       St.at_dv = &AtDv;
     }
-    St.spaces = AbiSpaces.data();
-    St.num_spaces = int(AbiSpaces.size());
-    St.near_clip = 0.1;
-    St.far_clip = 1000.0;
-    D.eval_range(&St, displacementParamsCopy(*B.Params));
+    setSpaces(St);
+    D.eval_range(&St, displacementParamsCopy(B.Params));
     CapHits += St.loop_cap_hits;
     unsigned long Changed = Disp.changedGlobals(D);
     if (Changed & (1ul << SLRT_G_N))

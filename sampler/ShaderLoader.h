@@ -133,6 +133,22 @@ private:
   bool FromCache = false;
 };
 
+/// A loaded shader with its own parameter block (a light or displacement shader of
+/// a scene).
+struct ShaderBuild {
+  std::shared_ptr<const ShaderModule> Module;
+  ParamBlock Params;
+  const slrt_shader_desc &desc() const { return Module->desc(); }
+};
+
+/// Loads \p Path as ShaderModule::load does, checks that it is a shader of kind
+/// \p Kind (an error "'Path' is not a KindName shader" otherwise), and gives it its
+/// defaults with \p Assignments ("name=value") applied.
+llvm::Expected<ShaderBuild> loadShaderBuild(const std::string &Path,
+                                            const std::vector<std::string> &Assignments,
+                                            const LoaderOptions &Opts, slrt_shader_kind Kind,
+                                            const char *KindName);
+
 /// The default cache directory.
 std::string defaultCacheDir();
 

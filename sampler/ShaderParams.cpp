@@ -161,6 +161,22 @@ llvm::Error ShaderModule::setParam(ParamBlock &Block, llvm::StringRef Name,
   return llvm::Error::success();
 }
 
+llvm::Expected<ShaderBuild> loadShaderBuild(const std::string &Path,
+                                            const std::vector<std::string> &Assignments,
+                                            const LoaderOptions &Opts, slrt_shader_kind Kind,
+                                            const char *KindName) {
+  auto M = ShaderModule::load(Path, Opts);
+  if (!M)
+    return M.takeError();
+  if ((*M)->desc().kind != Kind)
+    return makeError("'" + Path + "' is not a " + KindName + " shader");
+  ParamBlock P = (*M)->defaultParams();
+  for (const std::string &A : Assignments)
+    if (llvm::Error E = (*M)->setParamAssignment(P, A))
+      return std::move(E);
+  return ShaderBuild{std::shared_ptr<const ShaderModule>(std::move(*M)), std::move(P)};
+}
+
 llvm::Error ShaderModule::setParamAssignment(ParamBlock &Block,
                                              llvm::StringRef Assignment) const {
   auto [Name, Value] = Assignment.split('=');

@@ -19,7 +19,7 @@
 //
 //===----------------------------------------------------------------------===//
 
-#include "SoundnessTally.h"
+#include "SamplerTestSupport.h"
 
 #include "sampler/Soundness.h"
 
@@ -257,8 +257,7 @@ TEST(RandomDifferences, PointValuesInsideRanges) {
       const Config &C = Configs[(2 * I + K) % std::size(Configs)];
       Scene Sc = Scene::defaults();
       Sc.Lights.clear();
-      LoaderOptions Base;
-      Base.CacheDir = ::testing::TempDir() + "slc-soundness-cache";
+      LoaderOptions Base = test::baseOptions();
       Base.AAPolicy = C.Policy;
       Base.AASymbols = C.Symbols;
       SoundnessOptions Opts;

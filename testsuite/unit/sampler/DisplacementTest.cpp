@@ -18,6 +18,8 @@
 //
 //===----------------------------------------------------------------------===//
 
+#include "SamplerTestSupport.h"
+
 #include "sampler/Soundness.h"
 
 #include <gtest/gtest.h>
@@ -31,19 +33,9 @@ using namespace slc::sampler;
 
 namespace {
 
-std::string example(const std::string &Name) {
-  return std::string(SLC_SAMPLER_EXAMPLES) + "/" + Name + ".sl";
-}
-std::string input(const std::string &Name) {
-  return std::string(SLC_SAMPLER_TEST_INPUTS) + "/" + Name + ".sl";
-}
-
-LoaderOptions baseOptions() {
-  LoaderOptions L;
-  L.IncludeDirs = {std::string(SLC_SAMPLER_EXAMPLES) + "/include"};
-  L.CacheDir = ::testing::TempDir() + "slc-soundness-cache";
-  return L;
-}
+using test::baseOptions;
+using test::example;
+using test::input;
 
 /// The point surface \p Surface over the default sphere displaced by \p Disp.
 struct PointScene {

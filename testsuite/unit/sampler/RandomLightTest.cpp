@@ -20,7 +20,7 @@
 //
 //===----------------------------------------------------------------------===//
 
-#include "SoundnessTally.h"
+#include "SamplerTestSupport.h"
 
 #include "sampler/Soundness.h"
 
@@ -187,8 +187,7 @@ TEST(RandomLights, PointValuesInsideRanges) {
       Scene Sc = Scene::defaults();
       if (!WithBuiltin)
         Sc.Lights.clear();
-      LoaderOptions Base;
-      Base.CacheDir = ::testing::TempDir() + "slc-soundness-cache";
+      LoaderOptions Base = test::baseOptions();
       Base.AAPolicy = C.Policy;
       Base.Deriv = C.Deriv;
       Base.AASymbols = C.Symbols;

@@ -15,6 +15,8 @@
 //
 //===----------------------------------------------------------------------===//
 
+#include "SamplerTestSupport.h"
+
 #include "sampler/Soundness.h"
 
 #include <gtest/gtest.h>
@@ -28,17 +30,9 @@ using namespace slc::sampler;
 
 namespace {
 
-std::string example(const std::string &Name) {
-  return std::string(SLC_SAMPLER_EXAMPLES) + "/" + Name + ".sl";
-}
-
-LoaderOptions baseOptions() {
-  LoaderOptions L;
-  L.IncludeDirs = {std::string(SLC_SAMPLER_EXAMPLES) + "/include"};
-  // The soundness test's cache: the same C text is built once for both tests.
-  L.CacheDir = ::testing::TempDir() + "slc-soundness-cache";
-  return L;
-}
+using test::baseOptions;
+using test::example;
+using test::input;
 
 // The lights of the tests: aimed at the unit sphere from (-4, -4, 2) as the
 // default light is; the narrow spotlight, at (-2, -2, 1) (the sphere's half
@@ -184,10 +178,6 @@ INSTANTIATE_TEST_SUITE_P(ExampleLights, LitSoundness, ::testing::ValuesIn(litCas
                                Ch = '_';
                            return N;
                          });
-
-std::string input(const std::string &Name) {
-  return std::string(SLC_SAMPLER_TEST_INPUTS) + "/" + Name + ".sl";
-}
 
 /// The derivatives are the right ones, not only contained: a light's own divided
 /// differences and forward-mode derivatives (derivlight.sl), and a surface's

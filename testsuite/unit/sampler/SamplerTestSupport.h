@@ -1,4 +1,8 @@
-//===- SoundnessTally.h - totals of many soundness checks in one test -----===//
+//===- SamplerTestSupport.h - shared helpers of the sampler tests ---------===//
+//
+// example() / input(): paths of examples/NAME.sl and of the slsample lit tests'
+// Inputs/NAME.sl; baseOptions(): loader options with the examples' include folder
+// and the soundness tests' shader cache (the same C text is built once for all).
 //
 // The random-shader property tests (RandomLightTest.cpp, DifferenceTest.cpp) run
 // checkSoundness over many generated shaders: SoundnessTally prints one line per
@@ -8,8 +12,8 @@
 //
 //===----------------------------------------------------------------------===//
 
-#ifndef SLC_TESTSUITE_SAMPLER_SOUNDNESSTALLY_H
-#define SLC_TESTSUITE_SAMPLER_SOUNDNESSTALLY_H
+#ifndef SLC_TESTSUITE_SAMPLER_SAMPLERTESTSUPPORT_H
+#define SLC_TESTSUITE_SAMPLER_SAMPLERTESTSUPPORT_H
 
 #include "sampler/Soundness.h"
 
@@ -19,6 +23,19 @@
 #include <string>
 
 namespace slc::sampler::test {
+
+inline std::string example(const std::string &Name) {
+  return std::string(SLC_SAMPLER_EXAMPLES) + "/" + Name + ".sl";
+}
+inline std::string input(const std::string &Name) {
+  return std::string(SLC_SAMPLER_TEST_INPUTS) + "/" + Name + ".sl";
+}
+inline LoaderOptions baseOptions() {
+  LoaderOptions L;
+  L.IncludeDirs = {std::string(SLC_SAMPLER_EXAMPLES) + "/include"};
+  L.CacheDir = ::testing::TempDir() + "slc-soundness-cache";
+  return L;
+}
 
 struct SoundnessTally {
   uint64_t Checks = 0, Cells = 0, Values = 0, Violations = 0, NaNs = 0, Unbounded = 0;
@@ -55,4 +72,4 @@ struct SoundnessTally {
 
 } // namespace slc::sampler::test
 
-#endif // SLC_TESTSUITE_SAMPLER_SOUNDNESSTALLY_H
+#endif // SLC_TESTSUITE_SAMPLER_SAMPLERTESTSUPPORT_H
